@@ -87,7 +87,16 @@ def check(
         If any element is NaN, infinite or outside the interval. The message
         names the parameter, its unit, the interval and the first offending value.
     """
+    if type(value) in _PLAIN:  # fast path for a plain number in range (not bool: its type is bool)
+        v = float(value)
+        if math.isfinite(v) and _inside(v, low, high, low_open, high_open):
+            return np.asarray(v)
     arr = real_array(name, value)
+    if arr.size:  # fast path: min and max decide (both are NaN if any element is)
+        lo, hi = float(arr.min()), float(arr.max())
+        if math.isfinite(lo) and math.isfinite(hi) and _inside(lo, low, None, low_open, False) \
+                and _inside(hi, None, high, False, high_open):
+            return arr
     bad = ~np.isfinite(arr)
     if low is not None:
         bad |= (arr <= low) if low_open else (arr < low)
@@ -105,6 +114,15 @@ def check(
             message += " " + hint
         raise ValueError(message)
     return arr
+
+
+_PLAIN = (float, int, np.float64)
+
+
+def _inside(v, low, high, low_open, high_open) -> bool:
+    if low is not None and (v <= low if low_open else v < low):
+        return False
+    return high is None or (v < high if high_open else v <= high)
 
 
 def as_output(arr):

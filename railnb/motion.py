@@ -62,9 +62,13 @@ def _roots(n, zeta):
 
 
 def _phi1(z):
-    """(eᶻ − 1)/z, accurate for small |z| (and 1 at z = 0)."""
-    safe = np.where(z == 0, 1.0, z)
-    return np.where(z == 0, 1.0, np.expm1(safe) / safe)
+    """(eᶻ − 1)/z, accurate for small |z| (and 1 at z = 0).
+
+    Below |z| = 1e-8 the series 1 + z/2 (the next term, z²/6, is under 1e-16): a
+    subnormal z, e.g. from ζ = 1e-313 at n = 1, would overflow the complex division."""
+    small = np.abs(z) < 1e-8
+    safe = np.where(small, 1.0, z)
+    return np.where(small, 1.0 + 0.5 * z, np.expm1(safe) / safe)
 
 
 def _dd2(x, y, mu):
