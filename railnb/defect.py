@@ -29,6 +29,7 @@ References
 
 from __future__ import annotations
 
+import cmath
 import functools
 
 import numpy as np
@@ -231,7 +232,8 @@ def peak_response(n):
     polishes each, the largest wins. A query n then polishes only the maxima of its
     two neighbouring nodes (the winner can switch branch between them) and the ends.
     For n ≥ 10 the maximum lies within 1/(2n) of μ = ½, next to a node k/n of
-    cos 2πnμ, so two Newton starts, k = ⌊n/2⌋ and ⌊n/2⌋ + 1, suffice. The paper read its Table 1
+    cos 2πnμ, so two Newton starts, k = ⌊n/2⌋ and ⌊n/2⌋ + 1, suffice, on the plain
+    cos 2πnμ − cos 2πμ (no sinc is needed that far from n = 1). The paper read its Table 1
     off a graph; the exact values differ from the printed ones by less than 0.02
     (``tests/test_defect.py``). The global maximum is 1.4709 at n ≈ 0.668,
     μ ≈ 0.926 (printed: 1.465 at 0.91 λ for n = 2/3).
@@ -391,6 +393,14 @@ def _fast_max(n, kernel):
     n >= 10: the starts of :data:`_LARGE_STARTS`. Each start is polished by Newton;
     the ends μ = 0 and 1 are always candidates.
     """
+    if kernel is _y_kernel and not (n < _N_WINDOWS).all():
+        # n >= 10 have their own, cheaper iteration (see _large_y_max).
+        small = n < _N_WINDOWS
+        peak, where = np.empty_like(n), np.empty_like(n)
+        peak[~small], where[~small] = _large_y_max(n[~small])
+        if small.any():
+            peak[small], where[small] = _fast_max(n[small], kernel)
+        return peak, where
     small = n < _N_WINDOWS
     nodes, mu_star = _table(kernel)
     ns = n[small]
@@ -414,6 +424,36 @@ def _fast_max(n, kernel):
     values[:, -1] = kernel(np.ones_like(n), n, slopes=False)[0]
     values[rows, cols + 1] = kernel(x, n[rows], slopes=False)[0]
     best = np.argmax(values, axis=1)  # the first, i.e. the left end, on a tie with it
+    index = np.arange(n.size)
+    return values[index, best], candidates[index, best]
+
+
+def _large_y_max(n):
+    """Maximum of y over the defect for n >= 10 (validated 1-D array), and where.
+
+    There 1 − n² is far from 0 and 2(n² − 1)·y = cos 2πnμ − cos 2πμ needs no sinc: a
+    plain Newton iteration on its slope, from the two nodes k/n nearest ½ of
+    :func:`_y_starts`, each within 1/n³ of its maximum and a quarter period (1/(4n))
+    inside its basin, converges quadratically (four steps at n = 10, two at n = 100).
+    The ends are candidates too (y(0) = 0, y(1) ≤ 0 here, so they never win); the
+    first start wins a tie.
+    """
+    x = _y_starts(n)
+    w = 2.0 * np.pi * n[:, None]
+    v = 2.0 * np.pi
+    for _ in range(20):
+        step = (v * np.sin(v * x) - w * np.sin(w * x)) / (w * w * np.cos(w * x) - v * v * np.cos(v * x))
+        x += step
+        if np.abs(step).max() <= 1e-15:
+            break
+    x = np.clip(x, 0.0, 1.0)
+    ends = np.zeros((n.size, 2))
+    ends[:, 1] = (np.cos(2.0 * np.pi * n) - 1.0) / (2.0 * (n * n - 1.0))  # y(1, n); y(0, n) = 0
+    values = np.concatenate(
+        [ends[:, :1], (np.cos(w * x) - np.cos(v * x)) / (2.0 * (n[:, None] ** 2 - 1.0)), ends[:, 1:]], axis=1
+    )
+    candidates = np.concatenate([np.zeros((n.size, 1)), x, np.ones((n.size, 1))], axis=1)
+    best = np.argmax(values, axis=1)  # the first, i.e. the left end, on a tie
     index = np.arange(n.size)
     return values[index, best], candidates[index, best]
 
@@ -551,7 +591,12 @@ def _passage_scalar(mu, n, zeta):
     """passage for one n and ζ: the same divided differences, with the roots' constants
     computed once, each point evaluated only on its side of μ = 1, and the plain
     difference quotient (e^{pμ} − e^{qμ})/(p − q) wherever |p − q| > 0.1 (its rounding
-    error is then below 1e-14 of y); expm1 only for near-coincident roots."""
+    error is then below 1e-14 of y); expm1 only for near-coincident roots. An evenly
+    spaced μ (a plot's ``linspace``) away from resonance goes to :func:`_passage_uniform`."""
+    if mu.ndim == 1 and mu.size >= 2 * _BLOCK and zeta < 1.0:
+        y = _passage_uniform(mu, n, zeta)
+        if y is not None:
+            return y
     a = 2j * np.pi
     b, c = _roots(np.float64(n), np.float64(zeta))
     b, c = complex(b), complex(c)
@@ -568,6 +613,79 @@ def _passage_scalar(mu, n, zeta):
         ec = np.conj(eb) if zeta < 1.0 else np.exp(c * tau)
         h1 = _diff(b, c, eb, ec, tau)
         y[~on] = (y1 * (ec - c * h1) + v1 * h1).real
+    return y
+
+
+_BLOCK = 64  # points per block of the evenly spaced path: e^{s·μ_k} = anchor_j · base_m
+#: Largest sum of the modal coefficients |α| + |β| + |γ| of the evenly spaced path: its
+#: rounding error is below ~4 ulp of that sum, 1e-13 absolute at this bound (n = 1 with
+#: ζ = 0.01 has 52, and 1.3e-14). Nearer resonance (or critical damping) the coefficients
+#: grow and the divided differences of the general path are used instead.
+_MODAL_LIMIT = 100.0
+
+
+@functools.lru_cache(maxsize=16)
+def _block_indices(size):
+    """k = 0…size−1 as B·j + m: (B·j for each block j, m for each position m), floats."""
+    blocks = -(-size // _BLOCK)
+    return np.arange(blocks) * float(_BLOCK), np.arange(_BLOCK, dtype=float), np.arange(size, dtype=float)
+
+
+def _passage_uniform(mu, n, zeta):
+    """passage on an evenly spaced, increasing μ for 0 ≤ ζ < 1, or None if μ is not such
+    a grid or the case is too near resonance, critical damping or underflow.
+
+    With ζ < 1 the roots are b and c = b̄, and the closed form is a sum of modes:
+    y = Re[α e^{aμ} + β e^{bμ}] on the defect (a = 2πi) and y = Re[γ e^{b(μ−1)}] after
+    it, with α, β, γ from the same divided differences as the general path. On a grid
+    μ_k = μ_0 + kΔ, k = B·j + m, each e^{sμ_k} is the product of e^{s(μ_0 + BΔj)} and
+    e^{sΔm}: about 2√N complex exponentials instead of N, then one small matrix
+    product per side of μ = 1. Each product is within 3 ulp of e^{sμ_k} (no recurrence,
+    no error growth along the grid).
+    """
+    size = mu.size
+    start, stop = float(mu[0]), float(mu[-1])
+    step = (stop - start) / (size - 1)
+    if not step > 0.0:
+        return None
+    anchors, base, k = _block_indices(size)
+    off_grid = mu - (start + step * k)
+    tol = 8e-16 * max(abs(stop), 1.0)
+    if off_grid.max() > tol or off_grid.min() < -tol:
+        return None  # not evenly spaced (to rounding)
+    w = 2.0 * np.pi * n
+    a = 2j * np.pi
+    b = w * complex(-zeta, np.sqrt(1.0 - zeta * zeta))
+    c = b.conjugate()
+    if abs(a - b) < 1e-3 or abs(b - c) < 1e-3 or w * zeta * max(stop, 1.0) > 600.0:
+        return None
+    k1 = 1.0 / ((a - b) * (a - c))
+    k2 = 1.0 / ((b - c) * (a - c))
+    alpha = -2.0 * np.pi**2 * k1
+    beta = -2.0 * np.pi**2 * (k2.conjugate() - k1 - k2)
+    eb1 = cmath.exp(b)
+    y1 = (alpha + beta * eb1).real  # y and y' at μ = 1 (e^{a} = 1)
+    v1 = (alpha * a + beta * b * eb1).real
+    g = (v1 - y1 * c) / (b - c)
+    gamma = (y1 + 2j * g.imag) / eb1  # Re[γ e^{bμ}] = Re[(y1 + 2i Im g) e^{b(μ−1)}]
+    if abs(alpha) + abs(beta) + abs(gamma * eb1) > _MODAL_LIMIT:
+        return None
+    on = int(np.searchsorted(mu, 1.0, side="right"))  # μ_k ≤ 1 for k < on
+    blocks = anchors.size
+    # Row j of the anchors, column m of the bases: e^{s(μ_0 + BΔj)} and e^{sΔm}, s = a, b.
+    e = np.exp(np.multiply.outer((a, b), np.concatenate([step * base, start + step * anchors])))
+    e_base, e_anchor = e[:, :_BLOCK], e[:, _BLOCK:]
+    right = np.ascontiguousarray(e_base).view(float).reshape(2, _BLOCK, 2).transpose(0, 2, 1).reshape(4, _BLOCK)
+    y = np.empty(size)
+    if on:  # Re[α A B + β A' B'] = [Re αA, −Im αA, Re βA', −Im βA'] · [Re B, Im B, Re B', Im B']
+        rows = -(-on // _BLOCK)
+        modes = np.conj(e_anchor[:, :rows] * np.array([[alpha], [beta]]))
+        left = modes.view(float).reshape(2, rows, 2).transpose(1, 0, 2).reshape(rows, 4)
+        y[:on] = (left @ right).ravel()[:on]
+    if on < size:
+        first = on // _BLOCK
+        mode = np.conj(gamma * e_anchor[1, first:])
+        y[on:] = (mode.view(float).reshape(-1, 2) @ right[2:]).ravel()[on - first * _BLOCK:size - first * _BLOCK]
     return y
 
 

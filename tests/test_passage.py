@@ -170,3 +170,43 @@ def test_scalar_fast_path_equals_the_general_closed_form():
         fast = defect.passage(mu, n, zeta)
         general = defect.passage(mu, np.full(mu.shape, n), zeta)
         np.testing.assert_allclose(fast, general, rtol=0, atol=1e-13)
+
+
+def _general(mu, n, zeta):
+    """The general closed form: n broadcast to an array skips both scalar shortcuts."""
+    return defect.passage(mu, np.full(np.shape(mu), n), zeta)
+
+
+@settings(max_examples=150, deadline=None)
+@given(
+    n=st.floats(0.02, 200.0),
+    zeta=st.floats(0.0, 0.99),
+    start=st.floats(0.0, 2.0),
+    span=st.floats(0.01, 6.0),
+    size=st.integers(128, 3000),
+)
+def test_evenly_spaced_path_equals_the_general_closed_form(n, zeta, start, span, size):
+    """An evenly spaced μ goes through the modal sum with blocked exponentials; it must
+    agree with the divided differences to 1e-13 (absolute; y is of order 1), or decline."""
+    mu = np.linspace(start, start + span, size)
+    fast = defect._passage_uniform(mu, n, zeta)
+    if fast is not None:
+        np.testing.assert_allclose(fast, _general(mu, n, zeta), rtol=0, atol=1e-13)
+    np.testing.assert_allclose(defect.passage(mu, n, zeta), _general(mu, n, zeta), rtol=0, atol=1e-13)
+
+
+def test_evenly_spaced_path_is_taken_and_declines_where_it_must():
+    mu = np.linspace(0.0, 3.0, 2001)
+    assert defect._passage_uniform(mu, 2.5, 0.1) is not None  # the benchmark case
+    assert defect._passage_uniform(mu, 1.0, 0.01) is not None  # resonance, lightly damped
+    assert defect._passage_uniform(mu, 1.0, 0.0) is None  # exact resonance: the modes blow up
+    assert defect._passage_uniform(mu, 1.0, 0.002) is None  # near it: rounding would exceed 1e-13
+    assert defect._passage_uniform(mu, 3.0, 0.9999999) is None  # near critical damping
+    uneven = mu.copy()
+    uneven[1000] += 1e-9
+    assert defect._passage_uniform(uneven, 2.5, 0.1) is None
+    assert defect._passage_uniform(mu[::-1].copy(), 2.5, 0.1) is None  # decreasing
+    assert defect._passage_uniform(np.geomspace(0.01, 3.0, 500), 2.5, 0.1) is None
+    # What declines is still answered, by the general path.
+    np.testing.assert_allclose(defect.passage(uneven, 2.5, 0.1), _general(uneven, 2.5, 0.1),
+                               rtol=0, atol=1e-13)
