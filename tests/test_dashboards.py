@@ -216,25 +216,48 @@ def any_dashboard(request):
 
 
 def test_blit_shows_exactly_what_a_full_draw_shows(any_dashboard):
-    """A slider move that keeps the limits is blitted; the pixels must equal a full redraw."""
+    """Slider moves are blitted, or redraw only the axes whose limits changed (all of the
+    figure when they all did); either way the pixels must equal a full redraw with every
+    legend drawn afresh."""
     dashboard = any_dashboard
     canvas = dashboard.fig.canvas
     canvas.draw()
     sliders = [(k, c) for k, c in dashboard.controls.items() if hasattr(c, "min")]
-    blitted = 0
+    expected = {"blit": 0, "axes": 0, "full": 0}
     for name, control in sliders:
         start = control.value
-        for step in (1, 2, 3):
+        for value in (*(start + step * control.step for step in (1, 2, 3)), control.max, control.min, start):
             before = dashboard._limits()
-            dashboard.set(**{name: min(control.max, start + step * control.step)})
-            if dashboard._limits() == before and dashboard._animated:
-                blitted += 1
+            dashboard.set(**{name: min(control.max, value)})
+            changed = sum(old != new for old, new in zip(before, dashboard._limits()))
+            kind = "blit" if not changed else "full" if changed == len(before) else "axes"
+            expected[kind] += 1
             shown = np.asarray(canvas.buffer_rgba()).copy()
+            dashboard._legend_cache.clear()
             canvas.draw()
             np.testing.assert_array_equal(shown, np.asarray(canvas.buffer_rgba()),
-                                          err_msg=f"{type(dashboard).__name__}.{name}")
-        dashboard.set(**{name: start})
-    assert blitted > 0, "no slider move was blitted"
+                                          err_msg=f"{type(dashboard).__name__}.{name} = {value}")
+    assert expected["blit"] > 0, "no slider move was blitted"
+    assert dashboard.redraws == expected
+
+
+def test_partial_redraw_draws_only_the_changed_axes():
+    """A move that rescales one axes of several draws that axes again, not the others."""
+    from railnb.dashboards.random_track import RandomTrackDashboard
+
+    d = RandomTrackDashboard()
+    d.fig.canvas.draw()
+    drawn = []
+    for ax in d.fig.axes:
+        original = ax.draw
+        ax.draw = lambda renderer, ax=ax, original=original: (drawn.append(ax), original(renderer))
+    before = d._limits()
+    d.set(sagitta=d.controls["sagitta"].max)  # only the isolated dip's curve (speed axes) grows
+    changed = [ax for ax, old, new in zip(d.fig.axes, before, d._limits()) if old != new]
+    assert changed == [d.ax_speed]
+    assert drawn == [d.ax_speed]
+    assert d.redraws == {"blit": 0, "axes": 1, "full": 0}
+    matplotlib.pyplot.close(d.fig)
 
 
 def test_random_track_long_stiff_light_corner_regression():

@@ -5,8 +5,10 @@ A dashboard is a small class. Its constructor builds the controls (with
 control calls :meth:`Dashboard.update`, which only sets the data of existing artists,
 and then redraws. The redraw blits where it can: the artists a dashboard lists in
 :meth:`Dashboard.animated_artists` are drawn over a saved background of everything
-else, so a slider move costs a few lines, not the axes, ticks and legend; when an
-update changes axis limits (detected automatically) the whole figure is drawn.
+else, so a slider move costs a few lines, not the axes, ticks and legend. When an
+update changes axis limits (detected automatically), only the axes whose limits
+changed are drawn again, into their own part of the background (the rest of it is
+kept), and a legend is drawn again only when what lies under it changed.
 :meth:`Dashboard.fit_limits` rescales an axis only when the data leave it or shrink
 well inside it, so that most moves keep the limits and blit. Tests drive it headless with
 :meth:`Dashboard.set` and read the artists back; in JupyterLab (``%matplotlib
@@ -26,6 +28,8 @@ from functools import cached_property
 import ipywidgets as widgets
 import matplotlib.pyplot as plt
 import numpy as np
+from matplotlib.axes import Axes
+from matplotlib.transforms import Bbox
 
 __all__ = ["slider", "Dashboard"]
 
@@ -91,6 +95,8 @@ class Dashboard:
         self.readout = widgets.HTML()
         self.message = widgets.HTML()
         self.timings: list[float] = []
+        #: How each change was shown: blitted, by redrawing the changed axes, or in full.
+        self.redraws = {"blit": 0, "axes": 0, "full": 0}
         with _figure(figsize=self.figsize) as fig:
             self.fig = fig
         self.build()
@@ -108,7 +114,9 @@ class Dashboard:
         for legend in self._legends:
             legend.get_frame().set_alpha(1.0)
         self._legend_pixels = []
+        self._legend_cache = {}  # legend -> (its state, the pixels under it, its pixels)
         self._background = None
+        self._extents = {}  # axes -> its full extent (ticks, labels, title) in the background
         self.fig.canvas.mpl_connect("draw_event", self._on_draw)
         self._configure_canvas()
         self._first_fit = True  # the first update fits the axes tightly, without headroom
@@ -158,31 +166,82 @@ class Dashboard:
         start = time.perf_counter()
         before = self._limits()
         self.update()
-        self.redraw(full=self._limits() != before)
+        changed = [ax for ax, old, new in zip(self.fig.axes, before, self._limits()) if old != new]
+        self.redraw(full=bool(changed), axes=changed)
         self.timings.append(time.perf_counter() - start)
 
     def _limits(self):
         return [(ax.get_xlim(), ax.get_ylim()) for ax in self.fig.axes]
 
-    def redraw(self, full=True):
-        """Show the updated artists: blit them over the saved background, or draw all.
+    def redraw(self, full=True, axes=None):
+        """Show the updated artists: blit them over the saved background, or draw more.
 
         ``full=False`` blits when there is a background of the current size (saved by
-        the last full draw); otherwise, and for ``full=True``, ``draw_idle`` redraws
-        the whole figure (which saves a new background).
+        the last full draw); ``axes`` (those whose limits changed) draws only them and
+        what overlaps them into the background, then blits; otherwise ``draw_idle``
+        redraws the whole figure (which saves a new background).
         """
         canvas = self.fig.canvas
         bg = self._background
-        if not full and bg is not None and bg[1] == self._canvas_size():
-            canvas.restore_region(bg[0])
-            renderer = canvas.get_renderer()
-            for artist in self._animated:
+        if bg is not None and bg[1] == self._canvas_size():
+            if not full:
+                canvas.restore_region(bg[0])
+                renderer = canvas.get_renderer()
+                for artist in self._animated:
+                    artist.draw(renderer)
+                for pixels in self._legend_pixels:
+                    canvas.restore_region(pixels)
+                canvas.blit(self.fig.bbox)
+                self.redraws["blit"] += 1
+                return
+            if axes and self._redraw_axes(axes):
+                self.redraws["axes"] += 1
+                return
+        self.redraws["full"] += 1
+        canvas.draw_idle()
+
+    def _redraw_axes(self, changed):
+        """Draw the static parts of the ``changed`` axes again, in place; False if it can't.
+
+        Each changed axes' region (its extent before and after the change, ticks and
+        labels included) is repainted exactly as a full draw would paint it: the figure
+        patch, then every static artist that reaches into the region, in the figure's
+        order. The rest of the saved background is kept. The extents come from
+        ``get_tightbbox``, which covers every pixel an axes draws; an axes with a fixed
+        aspect (its position would depend on its limits) gets a full draw instead.
+        """
+        if len(changed) == len(self.fig.axes):  # nothing to keep: a full draw is as cheap
+            return False
+        if any(ax not in self._extents or ax.get_aspect() != "auto" for ax in changed):
+            return False
+        canvas = self.fig.canvas
+        renderer = canvas.get_renderer()
+        extents = dict(self._extents)
+        regions = []
+        for ax in changed:
+            extents[ax] = ax.get_tightbbox(renderer)
+            region = Bbox.union([self._extents[ax], extents[ax]]).padded(2.0)
+            region = Bbox.intersection(region, self.fig.bbox)
+            if region is not None:
+                regions.append(region)
+        reach = [region.padded(4.0) for region in regions]  # antialiasing, pixel rounding
+        artists = sorted(
+            (a for a in self.fig.get_children() if a is not self.fig.patch and not a.get_animated()),
+            key=lambda artist: artist.get_zorder(),
+        )
+        renderer.clear()
+        self.fig.patch.draw(renderer)
+        for artist in artists:
+            if not isinstance(artist, Axes) or any(extents[artist].overlaps(r) for r in reach):
                 artist.draw(renderer)
-            for pixels in self._legend_pixels:
-                canvas.restore_region(pixels)
-            canvas.blit(self.fig.bbox)
-        else:
-            canvas.draw_idle()
+        pieces = [canvas.copy_from_bbox(region) for region in regions]
+        canvas.restore_region(self._background[0])
+        for piece in pieces:
+            canvas.restore_region(piece)
+        self._extents = extents
+        self._finish_background(renderer)
+        canvas.blit(self.fig.bbox)
+        return True
 
     def _canvas_size(self):
         return tuple(self.fig.bbox.bounds)
@@ -199,20 +258,45 @@ class Dashboard:
             for artist in self._animated + self._legends:  # a savefig: just draw them all
                 artist.draw(renderer)
             return
-        # Background; the legends over it, kept as pixels; then exactly what a blit shows:
-        # background, animated artists, legend pixels pasted on top.
+        # Where each axes draws, for redrawing one of several alone (see _redraw_axes).
+        axes = self.fig.axes
+        self._extents = {ax: ax.get_tightbbox(renderer) for ax in axes} if len(axes) > 1 else {}
+        self._finish_background(renderer)
+
+    def _finish_background(self, renderer):
+        """The canvas holds the static artists: save them as the background, put the
+        legends over it, kept as pixels; then show exactly what a blit shows: background,
+        animated artists, legend pixels pasted on top."""
+        canvas = self.fig.canvas
         background = canvas.copy_from_bbox(self.fig.bbox)
         self._background = (background, self._canvas_size())
-        for legend in self._legends:
-            legend.draw(renderer)
-        self._legend_pixels = [
-            canvas.copy_from_bbox(legend.get_window_extent(renderer)) for legend in self._legends
-        ]
+        self._legend_pixels = [self._legend_over_background(legend, renderer) for legend in self._legends]
         canvas.restore_region(background)
         for artist in self._animated:
             artist.draw(renderer)
         for pixels in self._legend_pixels:
             canvas.restore_region(pixels)
+
+    def _legend_over_background(self, legend, renderer):
+        """Draw ``legend`` on the canvas and return its pixels; reuse them when neither the
+        legend (place, texts) nor the background pixels under it changed since they were
+        drawn, for then drawing it again would give the same pixels."""
+        canvas = self.fig.canvas
+        box = legend.get_window_extent(renderer)
+        state = (tuple(box.bounds), legend.get_visible(), tuple(t.get_text() for t in legend.get_texts()))
+        pixels = np.asarray(canvas.buffer_rgba())
+        height, width = pixels.shape[:2]
+        x0, x1 = max(int(np.floor(box.x0)) - 2, 0), min(int(np.ceil(box.x1)) + 2, width)
+        r0, r1 = max(height - int(np.ceil(box.y1)) - 2, 0), min(height - int(np.floor(box.y0)) + 2, height)
+        under = pixels[r0:r1, x0:x1].copy()
+        cached = self._legend_cache.get(legend)
+        if cached is not None and cached[0] == state and np.array_equal(cached[1], under):
+            canvas.restore_region(cached[2])
+            return cached[2]
+        legend.draw(renderer)
+        drawn = canvas.copy_from_bbox(box)
+        self._legend_cache[legend] = (state, under, drawn)
+        return drawn
 
     def fit_limits(self, ax, low, high, *, axis="y", pad=0.08, slack=0.3, log=False, headroom=0.3):
         """Fit an axis to the data range [low, high], with hysteresis.
