@@ -568,8 +568,10 @@ def _deflection_variance(sp: Spectrum, band, speed, h, m, M, zeta):
     shape = np.broadcast(speed, h, m, M, zeta).shape
     expand = (Ellipsis, None)
     w = np.asarray(speed)[expand] * omega
-    gain = np.abs(_h_z(w, np.asarray(h)[expand], np.asarray(m)[expand], np.asarray(M)[expand],
-                       np.asarray(zeta)[expand])) ** 2
+    h, m, M = (np.asarray(x)[expand] for x in (h, m, M))
+    c = 2.0 * np.asarray(zeta)[expand] * np.sqrt(h * M)
+    w2 = w * w
+    gain = (m * w2) ** 2 / ((h - M * w2) ** 2 + c * c * w2)  # |H|² of _h_z, in real arithmetic
     integrand = gain * _density(omega, sp) * omega  # dΩ = Ω du
     return np.broadcast_to(simpson(integrand, x=u, axis=-1), shape)
 

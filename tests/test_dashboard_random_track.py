@@ -61,16 +61,19 @@ def test_histogram_and_design_values(dash):
     _set(dash, speed=180.0, spectrum="German high disturbance", t=2, damping=0.1, h_track=85.4,
          m_nsm=1.0, m_track=0.43)
     sigma = ir.load_std(ir.SPECTRA["German high disturbance"], 180 / 3.6, 85.4e6, 1000.0, 430.0, 0.1)
-    for (t, sign), line in dash.sigma_lines.items():
-        assert line.get_xdata()[0] == pytest.approx(sign * t * sigma / 1e3, rel=1e-12)
+    for (t, sign), line in dash.sigma_lines.items():  # the histogram is in units of σ
+        assert line.get_xdata()[0] == sign * t
     assert dash.load_bands[1].get_ydata()[0] == pytest.approx(2 * sigma / 1e3, rel=1e-12)
     data = dash.hist.get_data()
     counts, edges = data.values, data.edges
     dq = dash.compute()["load"]
-    expected, _ = np.histogram(dq, bins=edges * 1e3, density=True)
-    np.testing.assert_allclose(counts, expected * 1e3, rtol=1e-9)
+    expected, _ = np.histogram(dq / sigma, bins=edges, density=True)
+    np.testing.assert_allclose(counts, expected, rtol=1e-9)
     # The histogram's spread is the frequency-domain σ within 3 % (time vs frequency domain).
     assert np.std(dq) == pytest.approx(sigma, rel=0.03)
+    assert np.std(dq / sigma) == pytest.approx(1.0, rel=0.03)
+    u, g = dash.gauss.get_data()
+    np.testing.assert_allclose(g, np.exp(-u**2 / 2) / np.sqrt(2 * np.pi), rtol=1e-15)
 
 
 def test_speed_sweeps_are_the_methods(dash):

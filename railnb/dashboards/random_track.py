@@ -41,6 +41,8 @@ PROFILE_SEED = 2024
 SPEED_GRID_KMH = np.linspace(20.0, 400.0, 96)
 #: Window of the profile and response pictures. [m]
 WINDOW = 200.0
+#: The histogram: bins over ±_HIST_SPAN σ.
+_HIST_SPAN, _HIST_BINS = 4.5, 60
 #: Damping ratio used by default: illustrative, the paper has none. [-]
 DEFAULT_DAMPING = 0.1
 #: Default spectrum: the case study is a high-speed line.
@@ -62,6 +64,7 @@ class RandomTrackDashboard(Dashboard):
         self.case = case
         self._profiles: dict[str, irregularity.Profile] = {}
         self._sweep_key = None
+        self._sigma_key = self._sigma_sweep = None
         self.controls = {
             "speed": slider("speed [km/h]", 300.0, 20.0, 400.0, 5.0, ".0f"),
             "spectrum": widgets.Dropdown(
@@ -150,26 +153,35 @@ class RandomTrackDashboard(Dashboard):
         x = np.arange(self._n_window) * PROFILE_SPACING
         (self.profile_line,) = self.ax_profile.plot(x, 0 * x, color="0.25", lw=0.8)
         self.ax_profile.set_ylabel("η [mm]")
-        self.ax_profile.set_title("random vertical profile (first 200 m of 1000 m)", fontsize=8, loc="left")
+        # Titles at a fixed y = 1: left to itself, Matplotlib places each title again on every
+        # draw, from the tick labels (a tenth of the cost of redrawing an axes).
+        self.ax_profile.set_title("random vertical profile (first 200 m of 1000 m)", fontsize=8,
+                                  loc="left", y=1.0)
         (self.load_line,) = self.ax_load.plot(x, 0 * x, color="C0", lw=0.8)
         self.load_bands = [self.ax_load.axhline(0.0, color="C3", lw=0.8, ls=":") for _ in range(2)]
         self.ax_load.set_xlabel("x [m]")
         self.ax_load.set_ylabel("ΔQ [kN]")
         self.ax_load.set_xlim(0.0, WINDOW)
-        self.ax_load.set_title("ΔQ = h_TRACK·z of the wheel over it (time domain); red: ±t·σ", fontsize=8, loc="left")
+        self.ax_load.set_title("ΔQ = h_TRACK·z of the wheel over it (time domain); red: ±t·σ",
+                               fontsize=8, loc="left", y=1.0)
 
-        self.hist = self.ax_hist.stairs(np.zeros(60), np.linspace(-1, 1, 61), fill=True, color="C0",
-                                        alpha=0.45)
-        (self.gauss,) = self.ax_hist.plot([], [], color="k", lw=1.2)
-        self.ax_hist.set_title("histogram of ΔQ; black: Gaussian of σ = √∫|H|²S dΩ", fontsize=8,
-                               loc="left")
+        # In units of σ (the frequency-domain σ_ΔQ of the read-out): the question this panel
+        # answers is whether the time-domain ΔQ is Gaussian with that σ, and its axes then
+        # stay put while the sliders change σ.
+        edges = np.linspace(-_HIST_SPAN, _HIST_SPAN, _HIST_BINS + 1)
+        self.hist = self.ax_hist.stairs(np.zeros(_HIST_BINS), edges, fill=True, color="C0", alpha=0.45)
+        u = np.linspace(-_HIST_SPAN, _HIST_SPAN, 241)
+        (self.gauss,) = self.ax_hist.plot(u, np.exp(-0.5 * u**2) / np.sqrt(2 * np.pi), color="k", lw=1.2)
+        self.ax_hist.set_title("histogram of ΔQ/σ over 1000 m; black: Gaussian, σ = √∫|H|²S dΩ",
+                               fontsize=8, loc="left", y=1.0)
         styles = {1: ":", 2: "--", 3: "-"}
         self.sigma_lines = {
-            (t, s): self.ax_hist.axvline(0.0, color="C3", lw=1.0, ls=styles[t])
+            (t, s): self.ax_hist.axvline(s * t, color="C3", lw=1.0, ls=styles[t])
             for t in (1, 2, 3) for s in (-1, 1)
         }
-        self.ax_hist.set_xlabel("ΔQ [kN]   (red: ±1σ ···, ±2σ - -, ±3σ —)")
-        self.ax_hist.set_ylabel("density [1/kN]")
+        self.ax_hist.set_xlim(-_HIST_SPAN, _HIST_SPAN)
+        self.ax_hist.set_xlabel("ΔQ / σ_ΔQ [-]   (red: ±1σ ···, ±2σ - -, ±3σ —)")
+        self.ax_hist.set_ylabel("density [-]")
 
         V = SPEED_GRID_KMH
         nan = np.full(V.size, np.nan)
@@ -196,8 +208,7 @@ class RandomTrackDashboard(Dashboard):
             axis.yaxis.label.set_size(8)
 
     def animated_artists(self):
-        return [self.profile_line, self.load_line, *self.load_bands, self.hist, self.gauss,
-                *self.sigma_lines.values(), self.sweep_defect, self.sweep_random,
+        return [self.profile_line, self.load_line, *self.load_bands, self.hist, self.sweep_defect, self.sweep_random,
                 self.sweep_eisenmann, self.sweep_eisenmann_x, self.sweep_p2, self.speed_marker,
                 self.speed_points]
 
@@ -217,22 +228,30 @@ class RandomTrackDashboard(Dashboard):
 
         Eisenmann's formula holds up to 200 km/h; beyond, it is kept apart as an
         extrapolation."""
-        out = self._methods(s, units.kmh_to_ms(SPEED_GRID_KMH))
+        key = (s["spectrum"].name, s["h"], s["m_nsm"], s["m_track"], s["damping_ratio"])
+        if key != self._sigma_key:  # σ(V) depends on the spectrum and the track, not on t or the dip
+            self._sigma_key = key
+            self._sigma_sweep = irregularity.load_std(s["spectrum"], units.kmh_to_ms(SPEED_GRID_KMH),
+                                                      *key[1:])
+        out = self._methods(s, units.kmh_to_ms(SPEED_GRID_KMH), self._sigma_sweep)
         eisenmann = out.pop("eisenmann")
         out["eisenmann"] = np.where(SPEED_GRID_KMH <= 200.0, eisenmann, np.nan)
         out["eisenmann_extrapolated"] = np.where(SPEED_GRID_KMH >= 200.0, eisenmann, np.nan)
         return out
 
     @staticmethod
-    def _methods(s: dict, V) -> dict:
-        """The isolated dip, the random track (t·σ), Eisenmann and Jenkins P2 at speeds V. [N]"""
+    def _methods(s: dict, V, sigma=None) -> dict:
+        """The isolated dip, the random track (t·σ), Eisenmann and Jenkins P2 at speeds V. [N]
+
+        ``sigma``: σ_ΔQ at V, if already computed. [N]"""
+        if sigma is None:
+            sigma = irregularity.load_std(s["spectrum"], V, s["h"], s["m_nsm"], s["m_track"],
+                                          s["damping_ratio"])
         angle = methods.equivalent_dip_angle(s["sagitta"], s["wavelength"])
         return {
             "defect": dynamics.peak_load_increment(V, s["wavelength"], s["sagitta"], s["h"],
                                                    s["m_nsm"], s["m_track"]),
-            "random": irregularity.design_load_increment(
-                irregularity.load_std(s["spectrum"], V, s["h"], s["m_nsm"], s["m_track"],
-                                      s["damping_ratio"]), s["t"]),
+            "random": irregularity.design_load_increment(sigma, s["t"]),
             "eisenmann": s["t"] * s["phi"] * methods.eisenmann_speed_factor(V, extrapolate=True) * s["Q"],
             "p2": methods.jenkins_p2(0.0, angle, V, s["m_nsm"], s["m_track"], s["h"], s["c"]),
         }
@@ -251,16 +270,10 @@ class RandomTrackDashboard(Dashboard):
         for line, sign in zip(self.load_bands, (-1, 1)):
             line.set_ydata([sign * r["design"] / 1e3] * 2)
 
-        edges = np.linspace(-4.5 * sigma, 4.5 * sigma, 61)
-        counts, _ = np.histogram(dq, bins=edges, density=True)
-        self.hist.set_data(counts * 1e3, edges / 1e3)
-        q = np.linspace(edges[0], edges[-1], 241)
-        self.gauss.set_data(q / 1e3, 1e3 * np.exp(-0.5 * (q / sigma) ** 2) / (sigma * np.sqrt(2 * np.pi)))
-        for (t, sign), line in self.sigma_lines.items():
-            line.set_xdata([sign * t * sigma / 1e3] * 2)
-        self.fit_limits(self.ax_hist, edges[0] / 1e3, edges[-1] / 1e3, axis="x", pad=0.0)
-        self.fit_limits(self.ax_hist, 0.0, max(float(counts.max()) * 1e3,
-                                               1e3 / (sigma * np.sqrt(2 * np.pi))))
+        edges = self.hist.get_data().edges
+        counts, _ = np.histogram(dq / sigma, bins=edges, density=True)
+        self.hist.set_data(counts)
+        self.fit_limits(self.ax_hist, 0.0, max(float(counts.max()), 1.0 / np.sqrt(2 * np.pi)))
 
         key = tuple(v for k, v in s.items() if k != "speed")
         key = tuple(x.name if isinstance(x, irregularity.Spectrum) else x for x in key)
@@ -275,7 +288,7 @@ class RandomTrackDashboard(Dashboard):
             self.fit_limits(self.ax_speed, 0.0, min(top, 3.0 * s["Q"] / 1e3))
         kmh = units.ms_to_kmh(s["speed"])
         self.speed_marker.set_xdata([kmh, kmh])
-        here = self.at_speed(s)
+        here = self.at_speed(s, sigma)
         self.speed_points.set_data([kmh] * len(here), [v / 1e3 for v in here.values()])
         self._readout(s, r, here)
 
@@ -286,13 +299,13 @@ class RandomTrackDashboard(Dashboard):
         for name, label in (("defect", "dQ_isolated_dip"), ("random", "dQ_random_t_sigma"),
                             ("eisenmann", "dQ_eisenmann"), ("p2", "dQ_jenkins_P2")):
             table[label] = ("kN", self._sweep[name] / 1e3)
-        table["histogram_edges"] = ("kN", np.asarray(data.edges, dtype=float))
-        table["histogram_density"] = ("1/kN", np.asarray(data.values, dtype=float))
+        table["histogram_edges_dQ_over_sigma"] = ("-", np.asarray(data.edges, dtype=float))
+        table["histogram_density"] = ("-", np.asarray(data.values, dtype=float))
         return table
 
-    def at_speed(self, s: dict) -> dict:
-        """The four methods at the current speed. [N]"""
-        return self._methods(s, s["speed"])
+    def at_speed(self, s: dict, sigma=None) -> dict:
+        """The four methods at the current speed (``sigma``: σ_ΔQ there, if known). [N]"""
+        return self._methods(s, s["speed"], sigma)
 
     def _readout(self, s, r, here):
         Tn = track.natural_period(s["h"], s["m_nsm"], s["m_track"])
