@@ -58,6 +58,10 @@ class ConclusionsDashboard(Dashboard):
         self.ax_a.set_xticks([20, 50, 100, 200, 400])
         self.ax_a.xaxis.set_major_formatter(matplotlib.ticker.ScalarFormatter())
         self.ax_a.xaxis.set_minor_formatter(matplotlib.ticker.NullFormatter())
+        # Plain decade labels (0.01, 0.1, 1 g): the default 10ˣ labels are mathtext, which
+        # costs a third of the axes' redraw when a slider rescales it.
+        self.ax_a.yaxis.set_major_formatter(matplotlib.ticker.FuncFormatter(lambda v, _: f"{v:g}"))
+        self.ax_a.yaxis.set_minor_formatter(matplotlib.ticker.NullFormatter())
         self.ax_a.set_xlabel("speed V [km/h]")
         self.ax_a.set_ylabel("max |z''| on the defect [g]")
         self.ax_a.legend(fontsize="small", loc="upper left")
