@@ -188,9 +188,12 @@ def bench_peak_response(quick=False, **_):
 TOLERANCES = tuple(float(f"{m}e-{e}") for e in range(5, 14) for m in (5, 2, 1))[1:]
 IVP_METHODS = ("RK45", "DOP853", "LSODA")
 PASSAGE_CASES = ((2.5, 0.1), (1.0, 0.01))
-#: Accuracy the solve_ivp baseline must reach: 1e-9 (plenty for a plot), and 1e-12, about
-#: railnb's own (its closed form agrees with DOP853 at rtol 1e-13 to ~5e-14).
+#: Accuracy the solve_ivp baseline must reach: 1e-12, about railnb's own (its closed form
+#: agrees with DOP853 at rtol 1e-13 to ~5e-14) — the issue's "same accuracy", which the goal
+#: applies to; and 1e-9 (plenty for a plot), shown for information: there solve_ivp is
+#: allowed a thousand times railnb's error.
 PASSAGE_TARGETS = (1e-9, 1e-12)
+PASSAGE_GOAL_TARGET = 1e-12
 
 
 def bench_passage(quick=False, **_):
@@ -228,14 +231,15 @@ def bench_passage(quick=False, **_):
         best = min(per_method, key=lambda m: per_method[m]["median"])
         ratio = per_method[best]["median"] / t_rail["median"]
         ratio_rk45 = (per_method["RK45"]["median"] / t_rail["median"]) if "RK45" in per_method else None
-        met = ratio >= 300.0
+        goal = target == PASSAGE_GOAL_TARGET
+        met = ratio >= 300.0 if goal else None
         rows.append(row(
             "2 passage", f"2001 μ ∈ [0, 3], n = {n:g}, ζ = {zeta:g}, solve_ivp to {target:g}",
             ms(t_rail["median"]),
             f"{ms(per_method[best]['median'])} (solve_ivp {best}, rtol = atol = {found[best]['tol']:g})",
             f"{ratio:.3g}×",
             f"solve_ivp {found[best]['max_error']:.1e} vs railnb",
-            "≥ 300×", met,
+            "≥ 300× (same accuracy)" if goal else "— (solve_ivp allowed 1000× railnb's error)", met,
             "default RK45: " + (f"{ratio_rk45:.3g}× at tol {found['RK45']['tol']:g}" if ratio_rk45
                                 else f"never reached {target:g}"),
         ))
