@@ -4,6 +4,7 @@ import os
 
 os.environ.setdefault("MPLBACKEND", "Agg")
 
+import matplotlib.pyplot  # noqa: E402
 import numpy as np  # noqa: E402
 import pytest  # noqa: E402
 
@@ -33,7 +34,7 @@ SETTINGS = [
 def test_first_control_is_the_speed_and_map_is_big_enough(dash):
     first = next(iter(dash.controls.values()))
     assert "km/h" in first.description
-    assert dash.image.get_array().shape == (400, 400)
+    assert dash.percent.shape == (400, 400)
     assert dash.speed_kmh[[0, -1]].tolist() == [50.0, 400.0]
     assert dash.wavelength[[0, -1]].tolist() == [1.0, 60.0]
 
@@ -48,13 +49,13 @@ def test_map_line_marker_and_loads_are_the_physics(dash, values):
     alpha = v["sagitta"] * 1e-3
     fast = design.dynamic_load_ratio(V, lam, alpha, CASE_STUDY.Q, trk.h, v["m_nsm"] * 1e3,
                                      trk.m_track, fast=True)
-    np.testing.assert_allclose(dash.image.get_array(), 100 * fast, rtol=1e-10)
+    np.testing.assert_allclose(dash.percent, 100 * fast, rtol=1e-10)
     # The fast map against the exact peak on a 20 × 20 subsample: the table's error.
     sub = (slice(None, None, 20), slice(None, None, 20))
     exact = design.dynamic_load_ratio(V[:, ::20], lam[::20], alpha, CASE_STUDY.Q, trk.h,
                                       v["m_nsm"] * 1e3, trk.m_track)
     scale = alpha * trk.h * (v["m_nsm"] * 1e3) / (v["m_nsm"] * 1e3 + trk.m_track) / CASE_STUDY.Q
-    assert np.abs(dash.image.get_array()[sub] / 100 - exact).max() < 1e-5 * scale
+    assert np.abs(dash.percent[sub] / 100 - exact).max() < 1e-5 * scale
 
     v_star = design.critical_speed(dash.wavelength, trk.h, v["m_nsm"] * 1e3, trk.m_track) * 3.6
     np.testing.assert_allclose(dash.critical.get_xdata(), v_star, rtol=1e-12)
@@ -72,10 +73,30 @@ def test_map_line_marker_and_loads_are_the_physics(dash, values):
     assert dyn_top == pytest.approx(parts.total.max() / 1e3)
 
 
+@pytest.mark.parametrize("values", SETTINGS)
+def test_map_colours_are_matplotlibs_own(values):
+    """The dashboard colours the map itself (RGBA bytes); the pixels must be those that
+    Matplotlib draws from the percent values through the image's LogNorm and colour map,
+    including cells below 0.01 %, above 100 %, zero and NaN."""
+    d = DesignMapDashboard(cells=120)
+    d.set(**values)
+    percent = d.percent.copy()
+    percent[0, :4] = [0.0, np.nan, 1e-9, 1e9]  # bad, bad, under, over
+    percent[1, :3] = [1e-2, 1e2, 1.0]  # the ends of the scale and a decade
+    np.testing.assert_array_equal(d._rgba(percent), d.image.to_rgba(percent, bytes=True))
+    d.image.set_data(d._rgba(percent))
+    d.fig.canvas.draw()
+    ours = np.asarray(d.fig.canvas.buffer_rgba()).copy()
+    d.image.set_data(percent)  # Matplotlib's own colouring
+    d.fig.canvas.draw()
+    np.testing.assert_array_equal(ours, np.asarray(d.fig.canvas.buffer_rgba()))
+    matplotlib.pyplot.close(d.fig)
+
+
 def test_critical_line_is_where_the_map_peaks(dash):
     dash.set(**{name: units.n_per_m_to_kn_per_mm(x) for name, x in zip(LAYER_NAMES, CASE_STUDY.layers)},
              m_nsm=1.0, m0=CASE_STUDY.m0, sagitta=1.0)
-    img = dash.image.get_array()
+    img = dash.percent
     row = int(np.argmin(np.abs(dash.wavelength - 1.2)))  # λ ≈ 1.2 m: V* ≈ 250 km/h, on the map
     col = int(np.argmax(img[row]))
     assert dash.speed_kmh[col] == pytest.approx(dash.critical.get_xdata()[row], abs=1.0)
@@ -85,7 +106,7 @@ def test_export_table(dash, tmp_path):
     back = export.read_csv(export.write_csv(tmp_path / "map.csv", dash.export_table()))
     assert back["dQ_over_Q"][1].size == 400 * 400
     np.testing.assert_array_equal(back["dQ_over_Q"][1], dash.ratio_map().ravel())
-    np.testing.assert_allclose(back["dQ_over_Q"][1], dash.image.get_array().ravel() / 100, rtol=1e-15)
+    np.testing.assert_allclose(back["dQ_over_Q"][1], dash.percent.ravel() / 100, rtol=1e-15)
     assert back["total_load"][0] == "N"
 
 

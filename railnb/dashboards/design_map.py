@@ -85,6 +85,13 @@ class DesignMapDashboard(Dashboard):
             interpolation="nearest",
         )
         self.colorbar = self.fig.colorbar(self.image, ax=ax, label="ΔQ/Q [%]", extend="both")
+        # The map is coloured here, by the image's own norm and colour table, and handed over
+        # as RGBA: Matplotlib's masked-array path through LogNorm costs twice the drawing.
+        cmap = self.image.get_cmap()
+        self._colours = np.concatenate([cmap(np.arange(cmap.N), bytes=True), cmap([-1], bytes=True),
+                                        cmap([cmap.N], bytes=True), cmap([np.nan], bytes=True)])
+        # N colours, then under, over and bad
+        self.percent = np.ones((self.cells, self.cells))
         (self.critical,) = ax.plot([], [], color="C2", lw=2.2, label="critical speed V*(λ)")
         (self.marker,) = ax.plot([0.0], [0.0], "o", ms=9, mfc="none", mec="c", mew=2.2,
                                  label="chosen (V, λ)")
@@ -139,14 +146,32 @@ class DesignMapDashboard(Dashboard):
             cant_deficiency=units.mm_to_m(v["cant_deficiency"]), fast=True,
         )
 
+    def _rgba(self, percent):
+        """The RGBA bytes Matplotlib would draw for ``percent`` with the image's LogNorm and
+        colour map: the same arithmetic as ``LogNorm`` and ``Colormap.__call__``, in the same
+        order, so the pixels are identical (``tests/test_dashboard_design_map.py``)."""
+        N = self._colours.shape[0] - 3
+        lo, hi = np.log10(COLOUR_RANGE)
+        with np.errstate(divide="ignore", invalid="ignore"):
+            x = (np.log10(percent) - lo) / (hi - lo) * N
+        bad = ~(percent > 0)  # LogNorm masks what is not positive, and NaN
+        x[bad] = 0.0
+        x[x == N] = N - 1
+        under, over = x < 0, x >= N
+        index = np.clip(x, -1, N, out=x).astype(np.intp)
+        index[under] = N
+        index[over] = N + 1
+        index[bad] = N + 2
+        return self._colours[index]
+
     def reaction_ratio(self, ts):
         return ts.rho / ts.h  # Ā = ρ/h_TRACK (Eq. 2 and 8)
 
     def update(self):
         v = self.values()
         ts = self.track()
-        ratio = self.ratio_map(ts)
-        self.image.set_data(100.0 * ratio)
+        self.percent = 100.0 * self.ratio_map(ts)
+        self.image.set_data(self._rgba(self.percent))
 
         lam = self.wavelength
         v_star = units.ms_to_kmh(design.critical_speed(lam, ts.h, ts.m_nsm, ts.m_track))
