@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import numpy as np
+from matplotlib.ticker import MultipleLocator
 
 from .. import motion, units
 from ..presets import CASE_STUDY
@@ -44,6 +45,7 @@ class EquationOfMotionDashboard(Dashboard):
         self.ax.set_xlabel("t / T₁ (forcing periods)")
         self.ax.set_ylabel("z [mm]")
         self.ax.set_xlim(0.0, _PERIODS)
+        self.ax.xaxis.set_major_locator(MultipleLocator(1.0))  # one tick per forcing period
         self.ax.legend(loc="upper right", fontsize="small")
         self.fig.tight_layout()
 
