@@ -272,8 +272,10 @@ def discover_dashboards():
 
 
 def move_values(control, moves):
-    """``moves`` values for a control, each different from the one before: across a
-    slider's range (min → max), or cycling through the options of a choice."""
+    """Values for a control, each different from the one before: across a slider's range
+    and back (min → max → min, 2·moves − 1 values: a drag there and back, which tests the
+    axes' hysteresis both ways and gives the p95 twice the samples), or ``moves`` values
+    cycling through the options of a choice."""
     current = control.value
     if not hasattr(control, "max"):  # ToggleButtons, Dropdown: their option values
         values = list(getattr(control, "_options_values", control.options))
@@ -283,6 +285,7 @@ def move_values(control, moves):
         return [values[(start + 1 + i) % len(values)] for i in range(moves)]
     low, high = control.min, control.max
     values = np.linspace(low, high, moves)
+    values = np.concatenate([values, values[-2::-1]])
     integer = isinstance(control.value, (int, np.integer)) and not isinstance(control.value, bool)
     out, previous = [], current
     for v in values:
@@ -722,7 +725,7 @@ def markdown(report):
                   "dashboard's `build()` and `update()` on it, `canvas.draw()`, close (a "
                   "second instance of the dashboard with its observers detached, so its data "
                   f"caches are kept: a conservative baseline), timed on every {NAIVE_EVERY}rd move "
-                  "beside the live one. Moves: evenly across each slider's range, min to max; "
+                  "beside the live one. Moves: evenly across each slider's range, min to max and back; "
                   "choices cycle through their options; the other controls stay at the "
                   "preset (each control is set back after its moves).",
                   "",

@@ -132,7 +132,9 @@ def test_move_values_change_every_time():
     for control in (FloatSlider(value=0.0, min=0.0, max=1.0, step=0.1),
                     IntSlider(value=3, min=0, max=3), Dropdown(options=[1, 2, 3], value=3)):
         values = run.move_values(control, 15)
-        assert len(values) == 15
+        assert len(values) == (15 if isinstance(control, Dropdown) else 29)  # sliders: there and back
+        if isinstance(control, FloatSlider):
+            assert values[14] == control.max and values[-1] == control.min
         previous = control.value
         for v in values:
             assert v != previous
