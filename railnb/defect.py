@@ -624,11 +624,18 @@ _BLOCK = 64  # points per block of the evenly spaced path: e^{s·μ_k} = anchor_
 _MODAL_LIMIT = 100.0
 
 
-@functools.lru_cache(maxsize=16)
-def _block_indices(size):
-    """k = 0…size−1 as B·j + m: (B·j for each block j, m for each position m), floats."""
+@functools.lru_cache(maxsize=32)
+def _even_grid(start, step, size):
+    """What an evenly spaced μ of (start, step, size) shares between calls: the grid itself
+    (to check a μ against), μ_0 + BΔj and Δm for its blocks, and how many μ_k are ≤ 1."""
+    k = np.arange(size, dtype=float)
+    grid = start + step * k
+    grid.flags.writeable = False
     blocks = -(-size // _BLOCK)
-    return np.arange(blocks) * float(_BLOCK), np.arange(_BLOCK, dtype=float), np.arange(size, dtype=float)
+    args = np.concatenate([step * np.arange(_BLOCK, dtype=float),
+                           start + step * (np.arange(blocks) * float(_BLOCK))])
+    args.flags.writeable = False
+    return grid, args, int(np.searchsorted(grid, 1.0, side="right"))
 
 
 def _passage_uniform(mu, n, zeta):
@@ -648,11 +655,13 @@ def _passage_uniform(mu, n, zeta):
     step = (stop - start) / (size - 1)
     if not step > 0.0:
         return None
-    anchors, base, k = _block_indices(size)
-    off_grid = mu - (start + step * k)
+    grid, args, on = _even_grid(start, step, size)
+    off_grid = mu - grid
     tol = 8e-16 * max(abs(stop), 1.0)
-    if off_grid.max() > tol or off_grid.min() < -tol:
+    if not off_grid @ off_grid <= tol * tol:  # implies |μ_k − grid_k| ≤ tol for every k
         return None  # not evenly spaced (to rounding)
+    if (on and mu[on - 1] > 1.0) or (on < size and mu[on] <= 1.0):
+        on = int(np.searchsorted(mu, 1.0, side="right"))  # a μ within rounding of 1
     w = 2.0 * np.pi * n
     a = 2j * np.pi
     b = w * complex(-zeta, np.sqrt(1.0 - zeta * zeta))
@@ -670,10 +679,9 @@ def _passage_uniform(mu, n, zeta):
     gamma = (y1 + 2j * g.imag) / eb1  # Re[γ e^{bμ}] = Re[(y1 + 2i Im g) e^{b(μ−1)}]
     if abs(alpha) + abs(beta) + abs(gamma * eb1) > _MODAL_LIMIT:
         return None
-    on = int(np.searchsorted(mu, 1.0, side="right"))  # μ_k ≤ 1 for k < on
-    blocks = anchors.size
-    # Row j of the anchors, column m of the bases: e^{s(μ_0 + BΔj)} and e^{sΔm}, s = a, b.
-    e = np.exp(np.multiply.outer((a, b), np.concatenate([step * base, start + step * anchors])))
+    # Column m of the bases, then row j of the anchors: e^{sΔm} and e^{s(μ_0 + BΔj)}, s = a, b;
+    # μ_k ≤ 1 for k < on.
+    e = np.exp(np.multiply.outer((a, b), args))
     e_base, e_anchor = e[:, :_BLOCK], e[:, _BLOCK:]
     right = np.ascontiguousarray(e_base).view(float).reshape(2, _BLOCK, 2).transpose(0, 2, 1).reshape(4, _BLOCK)
     y = np.empty(size)
