@@ -116,7 +116,7 @@ class Dashboard:
         self._legend_pixels = []
         self._legend_cache = {}  # legend -> (its state, the pixels under it, its pixels)
         self._background = None
-        self._extents = {}  # axes -> its full extent (ticks, labels, title) in the background
+        self._extents = {}  # axes -> {its limits: its full extent (ticks, labels, title)}
         self.fig.canvas.mpl_connect("draw_event", self._on_draw)
         self._configure_canvas()
         self._first_fit = True  # the first update fits the axes tightly, without headroom
@@ -167,6 +167,7 @@ class Dashboard:
         before = self._limits()
         self.update()
         changed = [ax for ax, old, new in zip(self.fig.axes, before, self._limits()) if old != new]
+        self._limits_before = dict(zip(self.fig.axes, before))
         self.redraw(full=bool(changed), axes=changed)
         self.timings.append(time.perf_counter() - start)
 
@@ -207,20 +208,21 @@ class Dashboard:
         labels included) is repainted exactly as a full draw would paint it: the figure
         patch, then every static artist that reaches into the region, in the figure's
         order. The rest of the saved background is kept. The extents come from
-        ``get_tightbbox``, which covers every pixel an axes draws; an axes with a fixed
-        aspect (its position would depend on its limits) gets a full draw instead.
+        ``get_tightbbox``, which covers every pixel an axes draws, cached by the axes'
+        limits (:meth:`_extent`). An axes with a fixed aspect (its position would depend
+        on its limits) gets a full draw instead.
         """
         if len(changed) == len(self.fig.axes):  # nothing to keep: a full draw is as cheap
             return False
-        if any(ax not in self._extents or ax.get_aspect() != "auto" for ax in changed):
+        if any(ax.get_aspect() != "auto" for ax in changed):
             return False
         canvas = self.fig.canvas
         renderer = canvas.get_renderer()
-        extents = dict(self._extents)
+        before = {ax: self._extent(ax, self._limits_before[ax], renderer) for ax in self.fig.axes}
+        extents = {ax: self._extent(ax, (ax.get_xlim(), ax.get_ylim()), renderer) for ax in self.fig.axes}
         regions = []
         for ax in changed:
-            extents[ax] = ax.get_tightbbox(renderer)
-            region = Bbox.union([self._extents[ax], extents[ax]]).padded(2.0)
+            region = Bbox.union([before[ax], extents[ax]]).padded(2.0)
             region = Bbox.intersection(region, self.fig.bbox)
             if region is not None:
                 regions.append(region)
@@ -238,10 +240,32 @@ class Dashboard:
         canvas.restore_region(self._background[0])
         for piece in pieces:
             canvas.restore_region(piece)
-        self._extents = extents
         self._finish_background(renderer)
         canvas.blit(self.fig.bbox)
         return True
+
+    def _extent(self, ax, limits, renderer):
+        """``ax.get_tightbbox`` with ``limits`` ((xlim, ylim)), cached by them and the canvas
+        size: an axes' ticks and labels depend on nothing else (its texts are fixed). Limits
+        other than the current ones are put back for the moment, without events and
+        leaving autoscaling as it is."""
+        cache = self._extents.setdefault(ax, {})
+        key = (limits, self._canvas_size())  # a resized canvas moves every axes
+        if key not in cache:
+            if len(cache) >= 32:
+                cache.clear()
+            now = (ax.get_xlim(), ax.get_ylim())
+            if limits == now:
+                cache[key] = ax.get_tightbbox(renderer)
+            else:
+                ax.set_xlim(limits[0], emit=False, auto=None)
+                ax.set_ylim(limits[1], emit=False, auto=None)
+                try:
+                    cache[key] = ax.get_tightbbox(renderer)
+                finally:
+                    ax.set_xlim(now[0], emit=False, auto=None)
+                    ax.set_ylim(now[1], emit=False, auto=None)
+        return cache[key]
 
     def _canvas_size(self):
         return tuple(self.fig.bbox.bounds)
@@ -258,9 +282,6 @@ class Dashboard:
             for artist in self._animated + self._legends:  # a savefig: just draw them all
                 artist.draw(renderer)
             return
-        # Where each axes draws, for redrawing one of several alone (see _redraw_axes).
-        axes = self.fig.axes
-        self._extents = {ax: ax.get_tightbbox(renderer) for ax in axes} if len(axes) > 1 else {}
         self._finish_background(renderer)
 
     def _finish_background(self, renderer):
