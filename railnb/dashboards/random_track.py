@@ -64,7 +64,8 @@ class RandomTrackDashboard(Dashboard):
         self.case = case
         self._profiles: dict[str, irregularity.Profile] = {}
         self._sweep_key = None
-        self._sigma_key = self._sigma_sweep = None
+        # Small caches of what the sliders do not change, keyed by what they depend on.
+        self._responses, self._sigma_sweeps = {}, {}
         self.controls = {
             "speed": slider("speed [km/h]", 300.0, 20.0, 400.0, 5.0, ".0f"),
             "spectrum": widgets.Dropdown(
@@ -218,8 +219,15 @@ class RandomTrackDashboard(Dashboard):
         s = self.state()
         p = self.profile()
         track_args = (s["h"], s["m_nsm"], s["m_track"], s["damping_ratio"])
-        dq = irregularity.wheel_load_increment(p.eta, PROFILE_SPACING, s["speed"], *track_args)
-        sigma = irregularity.load_std(s["spectrum"], s["speed"], *track_args)
+        key = (s["spectrum"].name, s["speed"], *track_args)
+        if key not in self._responses:  # flipping between spectra finds its earlier answers
+            if len(self._responses) >= 16:
+                self._responses.clear()
+            self._responses[key] = (
+                irregularity.wheel_load_increment(p.eta, PROFILE_SPACING, s["speed"], *track_args),
+                irregularity.load_std(s["spectrum"], s["speed"], *track_args),
+            )
+        dq, sigma = self._responses[key]
         return {"state": s, "profile": p, "load": dq, "sigma": sigma,
                 "design": irregularity.design_load_increment(sigma, s["t"])}
 
@@ -229,11 +237,12 @@ class RandomTrackDashboard(Dashboard):
         Eisenmann's formula holds up to 200 km/h; beyond, it is kept apart as an
         extrapolation."""
         key = (s["spectrum"].name, s["h"], s["m_nsm"], s["m_track"], s["damping_ratio"])
-        if key != self._sigma_key:  # σ(V) depends on the spectrum and the track, not on t or the dip
-            self._sigma_key = key
-            self._sigma_sweep = irregularity.load_std(s["spectrum"], units.kmh_to_ms(SPEED_GRID_KMH),
-                                                      *key[1:])
-        out = self._methods(s, units.kmh_to_ms(SPEED_GRID_KMH), self._sigma_sweep)
+        if key not in self._sigma_sweeps:  # σ(V): the spectrum and the track, not t or the dip
+            if len(self._sigma_sweeps) >= 16:
+                self._sigma_sweeps.clear()
+            self._sigma_sweeps[key] = irregularity.load_std(
+                s["spectrum"], units.kmh_to_ms(SPEED_GRID_KMH), *key[1:])
+        out = self._methods(s, units.kmh_to_ms(SPEED_GRID_KMH), self._sigma_sweeps[key])
         eisenmann = out.pop("eisenmann")
         out["eisenmann"] = np.where(SPEED_GRID_KMH <= 200.0, eisenmann, np.nan)
         out["eisenmann_extrapolated"] = np.where(SPEED_GRID_KMH >= 200.0, eisenmann, np.nan)
@@ -273,7 +282,9 @@ class RandomTrackDashboard(Dashboard):
         edges = self.hist.get_data().edges
         counts, _ = np.histogram(dq / sigma, bins=edges, density=True)
         self.hist.set_data(counts)
-        self.fit_limits(self.ax_hist, 0.0, max(float(counts.max()), 1.0 / np.sqrt(2 * np.pi)))
+        # At least 0.55 tall (the Gaussian's peak is 0.40): a histogram a little peakier than
+        # the Gaussian, as at low speed, fits without rescaling the axes.
+        self.fit_limits(self.ax_hist, 0.0, max(float(counts.max()), 0.55))
 
         key = tuple(v for k, v in s.items() if k != "speed")
         key = tuple(x.name if isinstance(x, irregularity.Spectrum) else x for x in key)
