@@ -122,6 +122,7 @@ class Dashboard:
         self._first_fit = True  # the first update fits the axes tightly, without headroom
         self.update()
         self._first_fit = False
+        self.layout()
         for control in self.controls.values():
             control.observe(self._on_change, names="value")
 
@@ -131,6 +132,14 @@ class Dashboard:
 
     def update(self):  # pragma: no cover - abstract
         raise NotImplementedError
+
+    def layout(self):
+        """Lay the figure out, once: after the first :meth:`update`, so that the margins fit
+        the preset's tick labels, not the placeholders :meth:`build` put on the axes (too
+        narrow a margin lets a neighbour's labels reach into an axes, and a rescale of one
+        then redraws both). Default ``tight_layout``; a dashboard with its own grid keeps it.
+        """
+        self.fig.tight_layout()
 
     def animated_artists(self):
         """The artists that :meth:`update` changes, redrawn by blitting; [] for none.
@@ -226,7 +235,9 @@ class Dashboard:
             region = Bbox.intersection(region, self.fig.bbox)
             if region is not None:
                 regions.append(region)
-        reach = [region.padded(4.0) for region in regions]  # antialiasing, pixel rounding
+        # A neighbour reaches a region if its extent, plus 1 px of antialiasing, meets the
+        # region's pixels (its bounds rounded outwards: 1 px more).
+        reach = [region.padded(2.0) for region in regions]
         artists = sorted(
             (a for a in self.fig.get_children() if a is not self.fig.patch and not a.get_animated()),
             key=lambda artist: artist.get_zorder(),

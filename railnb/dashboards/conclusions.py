@@ -65,7 +65,6 @@ class ConclusionsDashboard(Dashboard):
         self.ax_a.set_xlabel("speed V [km/h]")
         self.ax_a.set_ylabel("max |z''| on the defect [g]")
         self.ax_a.legend(fontsize="small", loc="upper left")
-        self.fig.tight_layout()
 
     def animated_artists(self):
         return [*self.lines, *self.acc_lines, *self.markers, self.guide, self.vline, self.vline_a]

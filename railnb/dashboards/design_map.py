@@ -117,7 +117,6 @@ class DesignMapDashboard(Dashboard):
         la.set_xlabel("speed V [km/h]")
         la.set_ylabel("load [kN]")
         la.legend(loc="lower right", fontsize="x-small", framealpha=0.9)
-        self.fig.tight_layout()
 
     def animated_artists(self):
         return [self.image, self.critical, self.marker, self.static_fill, self.semi_fill,

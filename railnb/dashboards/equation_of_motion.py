@@ -47,7 +47,6 @@ class EquationOfMotionDashboard(Dashboard):
         self.ax.set_xlim(0.0, _PERIODS)
         self.ax.xaxis.set_major_locator(MultipleLocator(1.0))  # one tick per forcing period
         self.ax.legend(loc="upper right", fontsize="small")
-        self.fig.tight_layout()
 
     def animated_artists(self):
         return [self.steady, self.transient, self.total]

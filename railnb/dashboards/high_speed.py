@@ -65,7 +65,6 @@ class HighSpeedDashboard(Dashboard):
         self.ax_q.set_xlabel("μ = x/λ")
         self.ax_q.set_ylabel("ΔQ/Q = h_TRACK·z/Q [%]")
         self.ax_q.set_xlim(0, 1)
-        self.fig.tight_layout()
 
     def animated_artists(self):
         return [*self.family, self.live, self.load]

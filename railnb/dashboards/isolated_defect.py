@@ -52,7 +52,6 @@ class IsolatedDefectDashboard(Dashboard):
         self.ax.set_xlim(0.0, 1.0)
         self.ax.set_ylim(-1.6, 1.6)
         self.ax.legend(loc="lower left", fontsize="x-small", ncol=3)
-        self.fig.tight_layout()
 
     def animated_artists(self):
         return [self.live, self.peak]

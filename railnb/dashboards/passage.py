@@ -87,7 +87,6 @@ class PassageDashboard(Dashboard):
         sp.set_xlabel("n = T₁/T_n")
         sp.set_ylabel("peak y: maxima above 0, minima below")
         sp.legend(loc="lower left", fontsize="x-small", ncol=2)
-        self.fig.tight_layout()
 
     def animated_artists(self):
         return [self.eq10, self.line, self.primary, self.residual, self.live_primary,

@@ -208,6 +208,9 @@ class RandomTrackDashboard(Dashboard):
             axis.xaxis.label.set_size(8)
             axis.yaxis.label.set_size(8)
 
+    def layout(self):
+        """The grid of :meth:`build` is laid out by hand: nothing to do."""
+
     def animated_artists(self):
         return [self.profile_line, self.load_line, *self.load_bands, self.hist, self.sweep_defect, self.sweep_random,
                 self.sweep_eisenmann, self.sweep_eisenmann_x, self.sweep_p2, self.speed_marker,

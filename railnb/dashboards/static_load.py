@@ -53,7 +53,6 @@ class StaticLoadDashboard(Dashboard):
         self.ax_r.set_ylabel("sleeper reaction ρ·y [kN]")
         self.ax_r.set_xlabel("distance from the wheel x [m]")
         self.ax_r.set_xlim(_X[0], _X[-1])
-        self.fig.tight_layout()
 
     def animated_artists(self):
         return [self.line, self.stems, self.tops]
