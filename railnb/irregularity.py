@@ -63,6 +63,8 @@ References
 
 from __future__ import annotations
 
+import functools
+
 import math
 from dataclasses import dataclass, replace
 from types import MappingProxyType
@@ -558,22 +560,38 @@ def frequency_response(omega, h, m_nsm, m_track, damping_ratio):
     return complex(value) if value.ndim == 0 else value
 
 
-def _deflection_variance(sp: Spectrum, band, speed, h, m, M, zeta):
-    """∫|H(VΩ)|² S(Ω) dΩ on a log grid in Ω (Simpson), broadcasting over the parameters."""
-    from scipy.integrate import simpson
-
-    lo, hi = band
+@functools.lru_cache(maxsize=64)
+def _spectral_weights(sp: Spectrum, lo: float, hi: float):
+    """Ω² on the log grid of [lo, hi] and the Simpson weights times S(Ω)·Ω, so that
+    ∫ g(Ω) S(Ω) dΩ = Σ g(Ω_i)·q_i (composite Simpson in u = ln Ω, dΩ = Ω du)."""
     u = np.linspace(np.log(lo), np.log(hi), _N_GRID)
     omega = np.exp(u)
+    simpson = np.ones(_N_GRID)
+    simpson[1:-1:2], simpson[2:-1:2] = 4.0, 2.0
+    q = simpson * ((u[-1] - u[0]) / (_N_GRID - 1) / 3.0) * _density(omega, sp) * omega
+    omega2 = omega * omega
+    omega2.flags.writeable = q.flags.writeable = False
+    return omega2, q
+
+
+def _deflection_variance(sp: Spectrum, band, speed, h, m, M, zeta):
+    """∫|H(VΩ)|² S(Ω) dΩ on a log grid in Ω (Simpson), broadcasting over the parameters.
+
+    |H|² = (m w²)² / ((h − M w²)² + c² w²) with w² = V²Ω², in real arithmetic; the sum
+    over the grid is one matrix-vector product with the cached weights."""
+    omega2, q = _spectral_weights(sp, float(band[0]), float(band[1]))
     shape = np.broadcast(speed, h, m, M, zeta).shape
     expand = (Ellipsis, None)
-    w = np.asarray(speed)[expand] * omega
-    h, m, M = (np.asarray(x)[expand] for x in (h, m, M))
-    c = 2.0 * np.asarray(zeta)[expand] * np.sqrt(h * M)
-    w2 = w * w
-    gain = (m * w2) ** 2 / ((h - M * w2) ** 2 + c * c * w2)  # |H|² of _h_z, in real arithmetic
-    integrand = gain * _density(omega, sp) * omega  # dΩ = Ω du
-    return np.broadcast_to(simpson(integrand, x=u, axis=-1), shape)
+    h, m, M = (np.asarray(x, dtype=float)[expand] for x in (h, m, M))
+    c2 = (2.0 * np.asarray(zeta, dtype=float)[expand]) ** 2 * (h * M)
+    w2 = np.asarray(speed, dtype=float)[expand] ** 2 * omega2
+    den = h - M * w2  # the full broadcast shape: the in-place steps below are safe
+    den *= den
+    den += c2 * w2
+    num = m * w2
+    num *= num
+    gain = num / den  # |H|², of _h_z
+    return np.broadcast_to(gain @ q, shape)
 
 
 def deflection_std(spectrum: Spectrum, speed, h, m_nsm, m_track, damping_ratio, band=None):
