@@ -241,6 +241,24 @@ def test_blit_shows_exactly_what_a_full_draw_shows(any_dashboard):
     assert dashboard.redraws == expected
 
 
+def test_legend_frames_are_whole(any_dashboard):
+    """The legends are kept as pixels over the blitted artists: their frame must survive
+    whole, the edge stroked half outside the legend's box included (it once lost its
+    right edge)."""
+    dashboard = any_dashboard
+    canvas = dashboard.fig.canvas
+    canvas.draw()
+    pixels = np.asarray(canvas.buffer_rgba())
+    height = pixels.shape[0]
+    renderer = canvas.get_renderer()
+    for legend in dashboard._legends:
+        box = legend.get_window_extent(renderer)
+        row = height - int(round(0.5 * (box.y0 + box.y1)))  # the middle of the legend
+        for x in (box.x0, box.x1):  # the left and right edges: frame grey, not background
+            near = pixels[row, int(np.floor(x)) - 1:int(np.ceil(x)) + 1, :3].astype(int)
+            assert (near.sum(axis=1) < 3 * 235).any(), (type(dashboard).__name__, x, near.tolist())
+
+
 def test_partial_redraw_draws_only_the_changed_axes():
     """A move that rescales one axes of several draws that axes again, not the others."""
     from railnb.dashboards.random_track import RandomTrackDashboard

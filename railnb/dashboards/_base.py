@@ -314,7 +314,10 @@ class Dashboard:
         legend (place, texts) nor the background pixels under it changed since they were
         drawn, for then drawing it again would give the same pixels."""
         canvas = self.fig.canvas
-        box = legend.get_window_extent(renderer)
+        # The frame's edge is stroked on the legend's box, half outside it: keep that half
+        # and its antialiasing too (without the margin the right edge was lost).
+        edge = legend.get_frame().get_linewidth() * self.fig.dpi / 72.0
+        box = legend.get_window_extent(renderer).padded(0.5 * edge + 1.0)
         state = (tuple(box.bounds), legend.get_visible(), tuple(t.get_text() for t in legend.get_texts()))
         pixels = np.asarray(canvas.buffer_rgba())
         height, width = pixels.shape[:2]
