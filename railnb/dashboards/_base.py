@@ -123,6 +123,7 @@ class Dashboard:
         self.update()
         self._first_fit = False
         self.layout()
+        self._warm_extents()
         for control in self.controls.values():
             control.observe(self._on_change, names="value")
 
@@ -254,6 +255,15 @@ class Dashboard:
         self._finish_background(renderer)
         canvas.blit(self.fig.bbox)
         return True
+
+    def _warm_extents(self):
+        """Where each axes draws at the preset, computed now rather than on the first slider
+        move that redraws one axes of several (it needs the extents of all of them)."""
+        canvas = self.fig.canvas
+        if len(self.fig.axes) > 1 and self._animated and hasattr(canvas, "get_renderer"):
+            renderer = canvas.get_renderer()
+            for ax in self.fig.axes:
+                self._extent(ax, (ax.get_xlim(), ax.get_ylim()), renderer)
 
     def _extent(self, ax, limits, renderer):
         """``ax.get_tightbbox`` with ``limits`` ((xlim, ylim)), cached by them and the canvas
