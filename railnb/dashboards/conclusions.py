@@ -62,6 +62,10 @@ class ConclusionsDashboard(Dashboard):
         # costs a third of the axes' redraw when a slider rescales it.
         self.ax_a.yaxis.set_major_formatter(matplotlib.ticker.FuncFormatter(lambda v, _: f"{v:g}"))
         self.ax_a.yaxis.set_minor_formatter(matplotlib.ticker.NullFormatter())
+        # Minor ticks at 2 and 5 of each decade, none between the labelled speeds: each tick
+        # on a log axis is transformed and drawn on every redraw (a quarter of this axes').
+        self.ax_a.yaxis.set_minor_locator(matplotlib.ticker.LogLocator(subs=(2.0, 5.0)))
+        self.ax_a.xaxis.set_minor_locator(matplotlib.ticker.NullLocator())
         self.ax_a.set_xlabel("speed V [km/h]")
         self.ax_a.set_ylabel("max |z''| on the defect [g]")
         self.ax_a.legend(fontsize="small", loc="upper left")
