@@ -153,3 +153,17 @@ def test_widget_builds_and_exports(dash):
     unit, speeds = table["speed"]
     assert unit == "km/h" and np.array_equal(speeds, SPEED_GRID_KMH)
     np.testing.assert_array_equal(table["dQ_jenkins_P2"][1], dash.sweep_p2.get_ydata())
+
+
+def test_low_speed_warns_that_the_time_domain_falls_short(dash):
+    """At 20 km/h the wheel resonates on λ = V·T_n ≈ 0.14 m, near the profile's 5 cm
+    sampling: the simulated σ falls well short of the spectral one, and the dashboard says
+    why instead of showing a narrow histogram without comment."""
+    s = _set(dash, speed=20.0, spectrum="German low disturbance", h_track=CS.h_track / 1e6,
+             m_nsm=CS.m_nsm / 1e3, damping=0.1)
+    r = dash.compute()
+    assert np.std(r["load"]) < 0.8 * r["sigma"]
+    assert "off the spectral one" in dash.message.value and "sampled every 5 cm" in dash.message.value
+    _set(dash, speed=300.0)
+    assert "off the spectral one" not in dash.message.value
+    assert s["speed"] == pytest.approx(20 / 3.6)

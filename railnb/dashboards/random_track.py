@@ -341,4 +341,16 @@ class RandomTrackDashboard(Dashboard):
             notes.append("Eisenmann's formula is defined up to 200 km/h; beyond it is extrapolated.")
         if not 0.5 <= n <= 2.0:
             notes.append(f"n = {n:.2f}: the dip-angle mapping of P2 is poor outside 0.5 ≤ n ≤ 2.")
+        gap = float(np.std(r["load"])) / r["sigma"] - 1.0
+        if abs(gap) > 0.1:
+            resonance = s["speed"] * Tn  # the wavelength the wheel resonates on [m]
+            notes.append(
+                f"The time-domain σ_ΔQ is {100 * gap:+.0f} % off the spectral one: the wheel "
+                f"resonates on λ = V·T_n = {resonance:.2f} m, and the simulated profile, sampled "
+                f"every {100 * PROFILE_SPACING:.0f} cm (shortest wave {2 * PROFILE_SPACING:.1f} m), "
+                "holds less of the spectrum there; the histogram is then narrower than the Gaussian."
+                if resonance < 10 * PROFILE_SPACING else
+                f"The time-domain σ_ΔQ is {100 * gap:+.0f} % off the spectral one: 1000 m of one "
+                "random profile is a finite sample of the spectrum."
+            )
         self.warn(" ".join(notes))
