@@ -1,6 +1,6 @@
 """railnb's benchmark suite: every interactive path against the obvious code, one command.
 
-    python -m benchmarks.run                    # the full suite (~6-8 min on 2 cores)
+    python -m benchmarks.run                    # the full suite (~3.5 min on 2 cores)
     python -m benchmarks.run --quick            # tiny sizes, seconds: a smoke run
     python -m benchmarks.run --only passage dashboards:passage
     python -m benchmarks.run --profile design_map   # pyinstrument (or cProfile) of one path
@@ -17,9 +17,10 @@ Benchmarks (names for ``--only``):
 * ``peak_response`` — Table 1 on 10⁶ n against the max of a 10 001-point grid of the
   printed Eq. (10);
 * ``passage`` — the damped passage on 2001 μ against ``solve_ivp`` at the loosest
-  tolerance that reaches 1e-9;
+  tolerance that reaches 1e-12 (railnb's accuracy: the goal) and 1e-9 (information);
 * ``dashboards`` (or ``dashboards:<module or class>``) — every slider of every
-  dashboard, value change to finished redraw, against rebuilding the figure;
+  dashboard, min → max → min, value change to finished redraw, against rebuilding the
+  figure;
 * ``design_map`` — recompute + redraw against the number of cells;
 * ``notebooks`` — the notebook suite under nbval, wall time;
 * ``import`` — ``import railnb`` in a fresh interpreter.
