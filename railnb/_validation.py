@@ -94,8 +94,8 @@ def check(
     arr = real_array(name, value)
     if arr.size:  # fast path: min and max decide (both are NaN if any element is)
         lo, hi = float(arr.min()), float(arr.max())
-        if math.isfinite(lo) and math.isfinite(hi) and _inside(lo, low, None, low_open, False) \
-                and _inside(hi, None, high, False, high_open):
+        if math.isfinite(lo) and math.isfinite(hi) and _inside(lo, low, high, low_open, high_open) \
+                and _inside(hi, low, high, low_open, high_open):
             return arr
     bad = ~np.isfinite(arr)
     if low is not None:

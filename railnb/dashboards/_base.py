@@ -176,8 +176,7 @@ class Dashboard:
         start = time.perf_counter()
         before = self._limits()
         self.update()
-        changed = [ax for ax, old, new in zip(self.fig.axes, before, self._limits()) if old != new]
-        self._limits_before = dict(zip(self.fig.axes, before))
+        changed = {ax: old for ax, old, new in zip(self.fig.axes, before, self._limits()) if old != new}
         self.redraw(full=bool(changed), axes=changed)
         self.timings.append(time.perf_counter() - start)
 
@@ -188,9 +187,10 @@ class Dashboard:
         """Show the updated artists: blit them over the saved background, or draw more.
 
         ``full=False`` blits when there is a background of the current size (saved by
-        the last full draw); ``axes`` (those whose limits changed) draws only them and
-        what overlaps them into the background, then blits; otherwise ``draw_idle``
-        redraws the whole figure (which saves a new background).
+        the last full draw); ``axes`` (those whose limits changed, mapped to their limits
+        before, ((x0, x1), (y0, y1))) draws only them and what overlaps them into the
+        background, then blits; otherwise ``draw_idle`` redraws the whole figure (which
+        saves a new background).
         """
         canvas = self.fig.canvas
         bg = self._background
@@ -212,7 +212,8 @@ class Dashboard:
         canvas.draw_idle()
 
     def _redraw_axes(self, changed):
-        """Draw the static parts of the ``changed`` axes again, in place; False if it can't.
+        """Draw the static parts of the ``changed`` axes ({axes: limits before}) again, in
+        place; False if it can't.
 
         Each changed axes' region (its extent before and after the change, ticks and
         labels included) is repainted exactly as a full draw would paint it: the figure
@@ -228,8 +229,8 @@ class Dashboard:
             return False
         canvas = self.fig.canvas
         renderer = canvas.get_renderer()
-        before = {ax: self._extent(ax, self._limits_before[ax], renderer) for ax in self.fig.axes}
         extents = {ax: self._extent(ax, (ax.get_xlim(), ax.get_ylim()), renderer) for ax in self.fig.axes}
+        before = {ax: self._extent(ax, limits, renderer) for ax, limits in changed.items()}
         regions = []
         for ax in changed:
             region = Bbox.union([before[ax], extents[ax]]).padded(2.0)

@@ -54,6 +54,15 @@ def _default_wavelength(case) -> float:
     return float(2.5 * case.natural_period * units.kmh_to_ms(300.0))
 
 
+def _cached(cache: dict, key, compute, size=16):
+    """cache[key], computed by ``compute()`` the first time; the cache is emptied when full."""
+    if key not in cache:
+        if len(cache) >= size:
+            cache.clear()
+        cache[key] = compute()
+    return cache[key]
+
+
 class RandomTrackDashboard(Dashboard):
     """The wheel on a random profile, its load histogram, and four methods against speed."""
 
@@ -222,15 +231,11 @@ class RandomTrackDashboard(Dashboard):
         s = self.state()
         p = self.profile()
         track_args = (s["h"], s["m_nsm"], s["m_track"], s["damping_ratio"])
-        key = (s["spectrum"].name, s["speed"], *track_args)
-        if key not in self._responses:  # flipping between spectra finds its earlier answers
-            if len(self._responses) >= 16:
-                self._responses.clear()
-            self._responses[key] = (
-                irregularity.wheel_load_increment(p.eta, PROFILE_SPACING, s["speed"], *track_args),
-                irregularity.load_std(s["spectrum"], s["speed"], *track_args),
-            )
-        dq, sigma = self._responses[key]
+        # Flipping between spectra finds its earlier answers.
+        dq, sigma = _cached(self._responses, (s["spectrum"].name, s["speed"], *track_args), lambda: (
+            irregularity.wheel_load_increment(p.eta, PROFILE_SPACING, s["speed"], *track_args),
+            irregularity.load_std(s["spectrum"], s["speed"], *track_args),
+        ))
         return {"state": s, "profile": p, "load": dq, "sigma": sigma,
                 "design": irregularity.design_load_increment(sigma, s["t"])}
 
@@ -240,12 +245,10 @@ class RandomTrackDashboard(Dashboard):
         Eisenmann's formula holds up to 200 km/h; beyond, it is kept apart as an
         extrapolation."""
         key = (s["spectrum"].name, s["h"], s["m_nsm"], s["m_track"], s["damping_ratio"])
-        if key not in self._sigma_sweeps:  # σ(V): the spectrum and the track, not t or the dip
-            if len(self._sigma_sweeps) >= 16:
-                self._sigma_sweeps.clear()
-            self._sigma_sweeps[key] = irregularity.load_std(
-                s["spectrum"], units.kmh_to_ms(SPEED_GRID_KMH), *key[1:])
-        out = self._methods(s, units.kmh_to_ms(SPEED_GRID_KMH), self._sigma_sweeps[key])
+        # σ(V) depends on the spectrum and the track, not on t or the dip.
+        sigma = _cached(self._sigma_sweeps, key, lambda: irregularity.load_std(
+            s["spectrum"], units.kmh_to_ms(SPEED_GRID_KMH), *key[1:]))
+        out = self._methods(s, units.kmh_to_ms(SPEED_GRID_KMH), sigma)
         eisenmann = out.pop("eisenmann")
         out["eisenmann"] = np.where(SPEED_GRID_KMH <= 200.0, eisenmann, np.nan)
         out["eisenmann_extrapolated"] = np.where(SPEED_GRID_KMH >= 200.0, eisenmann, np.nan)
