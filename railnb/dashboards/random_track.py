@@ -329,10 +329,11 @@ class RandomTrackDashboard(Dashboard):
         n = s["wavelength"] / s["speed"] / Tn
         t = s["t"]
         kn = lambda v: f"{v / 1e3:.1f} kN ({100 * v / s['Q']:.1f} % of Q)"
+        sigma_time = float(np.std(r["load"]))
         self.show_readout([
             ("profile σ_η", f"{units.m_to_mm(np.sqrt(irregularity.profile_variance(s['spectrum']))):.2f} mm"),
             ("σ_ΔQ, frequency domain", kn(r["sigma"])),
-            ("σ_ΔQ, time domain (1000 m)", kn(float(np.std(r["load"])))),
+            ("σ_ΔQ, time domain (1000 m)", kn(sigma_time)),
             (f"random track, {t}σ ({100 * irregularity.confidence(t):.1f} %)", kn(here["random"])),
             ("isolated dip, ΔQ_max (ζ = 0)", kn(here["defect"])),
             (f"Eisenmann, {t}·φ·η(V)·Q", kn(here["eisenmann"])),
@@ -344,7 +345,7 @@ class RandomTrackDashboard(Dashboard):
             notes.append("Eisenmann's formula is defined up to 200 km/h; beyond it is extrapolated.")
         if not 0.5 <= n <= 2.0:
             notes.append(f"n = {n:.2f}: the dip-angle mapping of P2 is poor outside 0.5 ≤ n ≤ 2.")
-        gap = float(np.std(r["load"])) / r["sigma"] - 1.0
+        gap = sigma_time / r["sigma"] - 1.0
         if abs(gap) > 0.1:
             resonance = s["speed"] * Tn  # the wavelength the wheel resonates on [m]
             notes.append(
