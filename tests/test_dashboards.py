@@ -218,27 +218,38 @@ def any_dashboard(request):
 def test_blit_shows_exactly_what_a_full_draw_shows(any_dashboard):
     """Slider moves are blitted, or redraw only the axes whose limits changed (all of the
     figure when they all did); either way the pixels must equal a full redraw with every
-    legend drawn afresh."""
+    legend and every text drawn afresh by Matplotlib (no pixels reused)."""
     dashboard = any_dashboard
     canvas = dashboard.fig.canvas
     canvas.draw()
-    sliders = [(k, c) for k, c in dashboard.controls.items() if hasattr(c, "min")]
     expected = {"blit": 0, "axes": 0, "full": 0}
-    for name, control in sliders:
+    for name, control in dashboard.controls.items():
         start = control.value
-        for value in (*(start + step * control.step for step in (1, 2, 3)), control.max, control.min, start):
+        if hasattr(control, "min"):
+            values = (*(start + step * control.step for step in (1, 2, 3)), control.max, control.min, start)
+            values = [min(control.max, v) for v in values]
+        else:  # a choice: two others, then back
+            options = list(getattr(control, "_options_values", control.options))
+            values = [o for o in options if o != start][:2] + [start]
+        for value in values:
             before = dashboard._limits()
-            dashboard.set(**{name: min(control.max, value)})
+            dashboard.set(**{name: value})
             changed = sum(old != new for old, new in zip(before, dashboard._limits()))
             kind = "blit" if not changed else "full" if changed == len(before) else "axes"
             expected[kind] += 1
             shown = np.asarray(canvas.buffer_rgba()).copy()
             dashboard._legend_cache.clear()
-            canvas.draw()
+            dashboard.text_cache.enabled = False
+            try:
+                canvas.draw()
+            finally:
+                dashboard.text_cache.enabled = True
             np.testing.assert_array_equal(shown, np.asarray(canvas.buffer_rgba()),
                                           err_msg=f"{type(dashboard).__name__}.{name} = {value}")
     assert expected["blit"] > 0, "no slider move was blitted"
     assert dashboard.redraws == expected
+    if expected["axes"] + expected["full"]:  # something was drawn again: some texts reused
+        assert dashboard.text_cache.hits > 0, "no text was reused"
 
 
 def test_legend_frames_are_whole(any_dashboard):

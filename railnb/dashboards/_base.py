@@ -31,6 +31,9 @@ import numpy as np
 from matplotlib.axes import Axes
 from matplotlib.transforms import Bbox
 
+from ._extents import AxesExtents
+from ._textcache import TextCache
+
 __all__ = ["slider", "Dashboard"]
 
 _STYLE = {"description_width": "190px"}
@@ -116,7 +119,10 @@ class Dashboard:
         self._legend_pixels = []
         self._legend_cache = {}  # legend -> (its state, the pixels under it, its pixels)
         self._background = None
-        self._extents = {}  # axes -> {its limits: its full extent (ticks, labels, title)}
+        self._extents = AxesExtents()  # where each axes draws, by its limits
+        #: The pixels of texts drawn again at the same place over the same pixels, reused.
+        self.text_cache = TextCache()
+        self._install_text_cache()
         self.fig.canvas.mpl_connect("draw_event", self._on_draw)
         self._configure_canvas()
         self._first_fit = True  # the first update fits the axes tightly, without headroom
@@ -220,7 +226,7 @@ class Dashboard:
         patch, then every static artist that reaches into the region, in the figure's
         order. The rest of the saved background is kept. The extents come from
         ``get_tightbbox``, which covers every pixel an axes draws, cached by the axes'
-        limits (:meth:`_extent`). An axes with a fixed aspect (its position would depend
+        limits, in parts (:meth:`_extent`). An axes with a fixed aspect (its position would depend
         on its limits) gets a full draw instead.
         """
         if len(changed) == len(self.fig.axes):  # nothing to keep: a full draw is as cheap
@@ -228,7 +234,7 @@ class Dashboard:
         if any(ax.get_aspect() != "auto" for ax in changed):
             return False
         canvas = self.fig.canvas
-        renderer = canvas.get_renderer()
+        renderer = self._install_text_cache()
         extents = {ax: self._extent(ax, (ax.get_xlim(), ax.get_ylim()), renderer) for ax in self.fig.axes}
         before = {ax: self._extent(ax, limits, renderer) for ax, limits in changed.items()}
         regions = []
@@ -267,40 +273,34 @@ class Dashboard:
                 self._extent(ax, (ax.get_xlim(), ax.get_ylim()), renderer)
 
     def _extent(self, ax, limits, renderer):
-        """``ax.get_tightbbox`` with ``limits`` ((xlim, ylim)), cached by them and the canvas
-        size: an axes' ticks and labels depend on nothing else (its texts are fixed). Limits
-        other than the current ones are put back for the moment, without events and
-        leaving autoscaling as it is."""
-        cache = self._extents.setdefault(ax, {})
-        key = (limits, self._canvas_size())  # a resized canvas moves every axes
-        if key not in cache:
-            if len(cache) >= 32:
-                cache.clear()
-            now = (ax.get_xlim(), ax.get_ylim())
-            if limits == now:
-                cache[key] = ax.get_tightbbox(renderer)
-            else:
-                ax.set_xlim(limits[0], emit=False, auto=None)
-                ax.set_ylim(limits[1], emit=False, auto=None)
-                try:
-                    cache[key] = ax.get_tightbbox(renderer)
-                finally:
-                    ax.set_xlim(now[0], emit=False, auto=None)
-                    ax.set_ylim(now[1], emit=False, auto=None)
-        return cache[key]
+        """Where ``ax`` draws with ``limits`` ((xlim, ylim)): its ``get_tightbbox``, in parts
+        cached by what they depend on (:mod:`._extents`)."""
+        return self._extents.get(ax, limits, renderer, self._canvas_size())
+
+    def _install_text_cache(self):
+        """The canvas's renderer, its texts cached (:mod:`._textcache`); None without one."""
+        get = getattr(self.fig.canvas, "get_renderer", None)
+        if get is None:
+            return None
+        renderer = get()
+        self.text_cache.install(renderer)
+        return renderer
 
     def _canvas_size(self):
         return tuple(self.fig.bbox.bounds)
 
     def _on_draw(self, event):
         """After a full draw: save the background, then draw the animated artists."""
-        if not self._animated:
-            return
         canvas = self.fig.canvas
         renderer = event.renderer
         # Only the canvas's own renderer is a valid background (not a savefig at
         # another dpi or format).
-        if renderer is not getattr(canvas, "renderer", None):
+        own = renderer is getattr(canvas, "renderer", None)
+        if own:
+            self.text_cache.install(renderer)  # a resized canvas has a new renderer
+        if not self._animated:
+            return
+        if not own:
             for artist in self._animated + self._legends:  # a savefig: just draw them all
                 artist.draw(renderer)
             return

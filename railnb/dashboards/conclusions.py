@@ -90,19 +90,17 @@ class ConclusionsDashboard(Dashboard):
         M = m_nsm + m_track
         V = units.kmh_to_ms(_SPEEDS_KMH)
         w1 = 2 * np.pi * V / lam
-        out = []
-        for k in STIFFNESS_FACTORS:
-            h = k * units.kn_per_mm_to_n_per_m(v["h"])
-            n = np.minimum(lam / V / (2 * np.pi * np.sqrt(M / h)), defect.N_MAX)
-            peak, _ = defect.peak_response(n)
-            fmax, _ = defect.peak_acceleration_factor(n)
-            out.append({
-                "h": h,
-                "n": n,
-                "load": 100 * h * alpha * m_nsm / M * peak / self.case.Q,
-                "accel": alpha * m_nsm / M * w1**2 * fmax / units.G,
-            })
-        return out
+        hs = [k * units.kn_per_mm_to_n_per_m(v["h"]) for k in STIFFNESS_FACTORS]
+        # One call for the three stiffnesses: the peaks depend on n alone.
+        n = np.minimum(lam / V / (2 * np.pi * np.sqrt(M / np.array(hs)[:, None])), defect.N_MAX)
+        peak = defect.peak_response(n.ravel())[0].reshape(n.shape)
+        fmax = defect.peak_acceleration_factor(n.ravel())[0].reshape(n.shape)
+        return [{
+            "h": h,
+            "n": n[i],
+            "load": 100 * h * alpha * m_nsm / M * peak[i] / self.case.Q,
+            "accel": alpha * m_nsm / M * w1**2 * fmax[i] / units.G,
+        } for i, h in enumerate(hs)]
 
     def export_table(self):
         """ΔQ/Q and |z''|max against speed for each stiffness (CSV export)."""

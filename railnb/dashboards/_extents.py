@@ -1,0 +1,100 @@
+"""Where an axes draws, by its limits: ``get_tightbbox`` in parts, each cached.
+
+A dashboard that redraws one axes of several (its limits changed) repaints the region the
+axes covered before and covers now, ticks and labels included, and every neighbour that
+reaches into it (:meth:`railnb.dashboards._base.Dashboard._redraw_axes`). Matplotlib's
+``Axes.get_tightbbox`` gives that region; it lays out both axes' ticks and labels and
+the spines' ticks every time, 6–15 ms here, often more than half the cost of drawing the
+axes once.
+
+Yet a slider that rescales y leaves the x axis as it was. The extent is the union of
+
+* the x axis (its tick labels, label, offset text), which depends on the x limits alone;
+* the y axis, on the y limits alone;
+* the frame: the axes' box and its spines with their tick marks, which stay where they
+  are (the tick marks move along the spines, within the spines' own extent);
+* the titles and any unclipped artist (a text, an annotation), measured every time.
+
+:class:`AxesExtents` caches the first three by what they depend on (and the canvas size),
+so that a move that rescales one axis measures that axis only. An axes whose parts are
+not independent gets Matplotlib's whole ``get_tightbbox``: a spine moved into the data
+(its x axis would follow the y limits), a colorbar, or a title that Matplotlib places above
+the tick labels on each draw.
+"""
+
+from __future__ import annotations
+
+from matplotlib.legend import Legend
+from matplotlib.spines import Spine
+from matplotlib.transforms import Bbox
+
+__all__ = ["AxesExtents"]
+
+
+class AxesExtents:
+    """``ax.get_tightbbox`` at any limits, cached: whole, and in parts (module docstring)."""
+
+    def __init__(self, size: int = 64):
+        self.size = size
+        self._whole: dict = {}  # axes -> {(limits, canvas size): Bbox}
+        self._parts: dict = {}  # axes -> {(part, its limits, canvas size): Bbox or None}
+
+    def get(self, ax, limits, renderer, canvas_size):
+        """The extent of ``ax`` with ``limits`` ((xlim, ylim)) on a canvas of ``canvas_size``.
+
+        Limits other than the current ones are put on the axes for the moment, without
+        events and leaving autoscaling as it is."""
+        cache = self._whole.setdefault(ax, {})
+        key = (limits, canvas_size)  # a resized canvas moves every axes
+        if key not in cache:
+            if len(cache) >= self.size:
+                cache.clear()
+            now = (ax.get_xlim(), ax.get_ylim())
+            if limits != now:
+                ax.set_xlim(limits[0], emit=False, auto=None)
+                ax.set_ylim(limits[1], emit=False, auto=None)
+            try:
+                cache[key] = self._measure(ax, limits, renderer, canvas_size)
+            finally:
+                if limits != now:
+                    ax.set_xlim(now[0], emit=False, auto=None)
+                    ax.set_ylim(now[1], emit=False, auto=None)
+        return cache[key]
+
+    def _measure(self, ax, limits, renderer, canvas_size):
+        if not composable(ax):
+            return ax.get_tightbbox(renderer)
+        parts = self._parts.setdefault(ax, {})
+        if len(parts) >= 2 * self.size:
+            parts.clear()
+        boxes = []
+        for name, axis, lim in (("x", ax.xaxis, limits[0]), ("y", ax.yaxis, limits[1])):
+            key = (name, lim, canvas_size)
+            if key not in parts:
+                parts[key] = axis.get_tightbbox(renderer) if ax.axison and axis.get_visible() else None
+            boxes.append(parts[key])
+        key = ("frame", canvas_size)
+        if key not in parts:
+            parts[key] = Bbox.union([ax.get_window_extent(renderer)]
+                                    + [s.get_window_extent(renderer) for s in ax.spines.values()
+                                       if s.get_visible()])
+        boxes.append(parts[key])
+        boxes += [t.get_window_extent(renderer) for t in _titles(ax) if t.get_visible() and t.get_text()]
+        boxes += [a.get_tightbbox(renderer) for a in ax.get_default_bbox_extra_artists()
+                  if not isinstance(a, (Spine, Legend)) and a is not ax.patch]
+        return Bbox.union([b for b in boxes if b is not None and b._is_finite() and (b.width or b.height)])
+
+
+def _titles(ax):
+    return [t for t in (ax.title, getattr(ax, "_left_title", None), getattr(ax, "_right_title", None))
+            if t is not None]
+
+
+def composable(ax) -> bool:
+    """Whether the extent of ``ax`` is the union of independent parts (module docstring)."""
+    for spine in ax.spines.values():  # a colorbar's outline, a polar axes: not these parts
+        if spine.spine_type not in ("left", "right", "bottom", "top") or spine.get_position() != ("outward", 0.0):
+            return False
+    if any(t.get_text() for t in _titles(ax)) and getattr(ax, "_autotitlepos", None) is not False:
+        return False
+    return not ax.child_axes

@@ -1,0 +1,185 @@
+"""The redraw caches of the dashboards: texts reused as pixels, axes extents in parts.
+
+Both exist for speed alone, so each must give exactly what Matplotlib gives without it.
+"""
+
+import matplotlib
+
+matplotlib.use("Agg")
+
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+import pytest  # noqa: E402
+from matplotlib.font_manager import FontProperties  # noqa: E402
+
+from railnb.dashboards._extents import AxesExtents, composable  # noqa: E402
+from railnb.dashboards._textcache import TextCache  # noqa: E402
+
+
+@pytest.fixture
+def figure():
+    fig = plt.figure(figsize=(4.0, 3.0), dpi=100)
+    ax = fig.add_subplot()
+    ax.plot([0, 1], [0, 1])
+    ax.set_xlabel("speed V [km/h]")
+    ax.set_ylabel("ΔQ [kN]")
+    ax.set_title("a title with $\\sqrt{x^2}$ (mathtext)")
+    ax.text(0.3, 0.5, "rotated text", rotation=33.0)
+    yield fig, ax
+    plt.close(fig)
+
+
+def _pixels(canvas):
+    return np.asarray(canvas.buffer_rgba()).copy()
+
+
+def test_reused_texts_give_matplotlibs_pixels(figure):
+    """Drawn with the cache (texts at the same places pasted, at new places drawn) and
+    without it, over changing limits and a changing background: the same pixels."""
+    fig, ax = figure
+    canvas = fig.canvas
+    cache = TextCache()
+    canvas.draw()
+    cache.install(canvas.get_renderer())
+    cases = [((0, 1), "white"), ((0, 2), "white"), ((0, 1), "white"), ((-1, 3), "0.9"), ((0, 1), "0.9"),
+             ((0, 1), "white")]
+    for ylim, face in cases:
+        ax.set_ylim(ylim)
+        ax.set_facecolor(face)  # the text inside the axes lies over other pixels
+        canvas.draw()
+        shown = _pixels(canvas)
+        cache.enabled = False
+        canvas.draw()
+        cache.enabled = True
+        np.testing.assert_array_equal(shown, _pixels(canvas), err_msg=f"ylim {ylim}, face {face}")
+    assert cache.hits > 0 and cache.misses > 0
+
+
+def _draw_call(renderer, painted):
+    """A stand-in for Agg's draw_text that paints the given (row, col) pixels."""
+    calls = []
+
+    def original(gc, x, y, s, prop, angle, ismath=False, mtext=None):
+        calls.append(s)
+        pixels = np.asarray(renderer.buffer_rgba())
+        for row, col in painted:
+            pixels[row, col] = (10, 20, 30, 255)
+
+    return original, calls
+
+
+def test_a_text_is_pasted_only_over_the_same_pixels(figure):
+    fig, _ = figure
+    fig.canvas.draw()
+    renderer = fig.canvas.get_renderer()
+    cache = TextCache()
+    original, calls = _draw_call(renderer, [(150, 150)])
+    gc, prop = renderer.new_gc(), FontProperties(size=10)
+    pixels = np.asarray(renderer.buffer_rgba())
+    background = pixels.copy()
+    cache._draw(original, renderer, gc, 140.0, 152.0, "abc", prop, 0.0, False, None)
+    drawn = pixels.copy()
+    pixels[...] = background  # the next frame: the same background again
+    cache._draw(original, renderer, gc, 140.0, 152.0, "abc", prop, 0.0, False, None)
+    assert calls == ["abc"] and cache.hits == 1  # pasted,
+    np.testing.assert_array_equal(pixels, drawn)  # with the pixels of the drawing
+    pixels[...] = background
+    pixels[150, 145] = (255, 0, 0, 255)  # under it, something else
+    cache._draw(original, renderer, gc, 140.0, 152.0, "abc", prop, 0.0, False, None)
+    assert calls == ["abc", "abc"] and cache.hits == 1  # drawn again
+    pixels[...] = background
+    cache._draw(original, renderer, gc, 140.5, 152.0, "abc", prop, 0.0, False, None)
+    assert len(calls) == 3  # elsewhere: drawn
+
+
+def test_a_text_with_ink_outside_its_box_is_never_reused(figure):
+    fig, _ = figure
+    fig.canvas.draw()
+    renderer = fig.canvas.get_renderer()
+    cache = TextCache()
+    gc, prop = renderer.new_gc(), FontProperties(size=10)
+    r0, r1, c0, c1 = cache._box(renderer, 140.0, 152.0, "abc", prop, 0.0, False, (480, 640))
+    original, calls = _draw_call(renderer, [(150, 150), ((r0 + r1) // 2, c1 + 2)])  # 2 px outside
+    pixels = np.asarray(renderer.buffer_rgba())
+    background = pixels.copy()
+    for _ in range(3):
+        pixels[...] = background
+        cache._draw(original, renderer, gc, 140.0, 152.0, "abc", prop, 0.0, False, None)
+    assert len(calls) == 3 and cache.hits == 0
+
+
+def test_a_clipped_path_or_usetex_text_is_not_cached(figure):
+    fig, _ = figure
+    fig.canvas.draw()
+    renderer = fig.canvas.get_renderer()
+    cache = TextCache()
+    original, calls = _draw_call(renderer, [(150, 150)])
+    gc, prop = renderer.new_gc(), FontProperties(size=10)
+    for _ in range(2):
+        cache._draw(original, renderer, gc, 140.0, 152.0, "abc", prop, 0.0, "TeX", None)
+    assert len(calls) == 2 and cache.hits == 0 and cache.misses == 0
+
+
+def _every_dashboard():
+    from railnb.dashboards.conclusions import ConclusionsDashboard
+    from railnb.dashboards.design_map import DesignMapDashboard
+    from railnb.dashboards.equation_of_motion import EquationOfMotionDashboard
+    from railnb.dashboards.high_speed import HighSpeedDashboard
+    from railnb.dashboards.isolated_defect import IsolatedDefectDashboard
+    from railnb.dashboards.passage import PassageDashboard
+    from railnb.dashboards.random_track import RandomTrackDashboard
+    from railnb.dashboards.static_load import StaticLoadDashboard
+
+    return [StaticLoadDashboard, EquationOfMotionDashboard, IsolatedDefectDashboard, HighSpeedDashboard,
+            ConclusionsDashboard, lambda: DesignMapDashboard(cells=60), PassageDashboard,
+            RandomTrackDashboard]
+
+
+@pytest.mark.parametrize("make", _every_dashboard(), ids=range(8))
+def test_extents_in_parts_equal_matplotlibs(make):
+    """The extent put together from cached parts is Matplotlib's get_tightbbox, at every
+    end of every slider (and back)."""
+    dashboard = make()
+    canvas = dashboard.fig.canvas
+    renderer = canvas.get_renderer()
+    extents = AxesExtents()
+    size = tuple(dashboard.fig.bbox.bounds)
+    for name, control in dashboard.controls.items():
+        if not hasattr(control, "min"):
+            continue
+        start = control.value
+        for value in (control.min, control.max, start):
+            dashboard.set(**{name: value})
+            for ax in dashboard.fig.axes:
+                limits = (ax.get_xlim(), ax.get_ylim())
+                np.testing.assert_allclose(extents.get(ax, limits, renderer, size).extents,
+                                           ax.get_tightbbox(renderer).extents, atol=1e-9,
+                                           err_msg=f"{type(dashboard).__name__}.{name} = {value}")
+    plt.close(dashboard.fig)
+
+
+@pytest.mark.parametrize("title_y", [None, 1.0], ids=["whole", "in parts"])
+def test_extents_of_other_limits_leave_the_axes_as_they_were(figure, title_y):
+    fig, ax = figure
+    ax.set_title("a title", y=title_y)
+    fig.canvas.draw()
+    renderer = fig.canvas.get_renderer()
+    ax.set_ylim(0, 1)
+    extents = AxesExtents()
+    size = tuple(fig.bbox.bounds)
+    wide = extents.get(ax, (ax.get_xlim(), (-1000.0, 1000.0)), renderer, size)
+    assert ax.get_ylim() == (0.0, 1.0) and not ax.get_autoscaley_on()
+    ax.set_ylim(-1000.0, 1000.0)
+    np.testing.assert_allclose(wide.extents, ax.get_tightbbox(renderer).extents, atol=1e-9)
+    assert composable(ax) == (title_y is not None)
+
+
+def test_parts_are_not_used_where_they_depend_on_each_other(figure):
+    fig, ax = figure
+    assert not composable(ax)  # its title is placed by Matplotlib above the tick labels
+    ax.set_title("a title", y=1.0)
+    assert composable(ax)
+    ax.spines["bottom"].set_position(("data", 0.0))  # the x axis then follows the y limits
+    assert not composable(ax)
+    colorbar = fig.colorbar(plt.cm.ScalarMappable(), ax=ax)
+    assert not composable(colorbar.ax)
