@@ -63,7 +63,11 @@ SIZES = {
     "peak_reference_n": (500, 20),
     "peak_reps": (3, 1),
     "passage_reps": (15, 2),
-    "passage_inner": (20, 2),
+    # Calls of railnb's passage per timed block: ~6 ms, as long as one solve_ivp call. Each
+    # block starts after gc.collect() and the baseline's run, with the CPU caches cold; in a
+    # block of 20 calls (0.6 ms) that first call's ~0.25 ms was 40 % of the time. The cold
+    # first call is reported on its own.
+    "passage_inner": (200, 2),
     "moves": (15, 2),
     "map_cells": ((100, 200, 300, 400, 600, 800, 1000), (40, 80)),
     "map_moves": (15, 2),
@@ -228,6 +232,17 @@ def bench_passage(quick=False, **_):
                                  baselines.passage_ivp(mu, n, zeta, t, t, m))
         times = interleaved(funcs, reps)
         t_rail = stats(np.asarray(times.pop("railnb")) / inner)
+        # One call right after the baseline and gc.collect(), as each timed block starts.
+        baseline = next((f for m, f in funcs.items() if m != "railnb"), None)
+        cold = []
+        for _ in range(reps):
+            if baseline is not None:
+                baseline()
+            gc.collect()
+            start = time.perf_counter()
+            defect.passage(mu, n, zeta)
+            cold.append(time.perf_counter() - start)
+        t_cold = stats(cold)
         per_method = {m: stats(t) for m, t in times.items()}
         best = min(per_method, key=lambda m: per_method[m]["median"])
         ratio = per_method[best]["median"] / t_rail["median"]
@@ -242,12 +257,13 @@ def bench_passage(quick=False, **_):
             f"solve_ivp {found[best]['max_error']:.1e} vs railnb",
             "≥ 300× (same accuracy)" if goal else "— (solve_ivp allowed 1000× railnb's error)", met,
             "default RK45: " + (f"{ratio_rk45:.3g}× at tol {found['RK45']['tol']:g}" if ratio_rk45
-                                else f"never reached {target:g}"),
+                                else f"never reached {target:g}")
+            + f"; one cold call (after solve_ivp and gc.collect()): {ms(t_cold['median'])}",
         ))
         details[f"n={n:g}, zeta={zeta:g}, target={target:g}"] = {
-            "railnb_s": t_rail, "solve_ivp": {m: {**found[m], **({"time_s": per_method[m]}
-                                                              if m in per_method else {})}
-                                              for m in found},
+            "railnb_s": t_rail, "railnb_cold_call_s": t_cold, "inner_calls": inner,
+            "solve_ivp": {m: {**found[m], **({"time_s": per_method[m]} if m in per_method else {})}
+                          for m in found},
             "fastest_baseline": best, "ratio": ratio, "ratio_vs_RK45": ratio_rk45, "goal_met": met,
         }
     return {"rows": rows, "details": details}
