@@ -377,8 +377,9 @@ NAIVE_EVERY = 3
 def time_dashboard(cls, moves, limit=None, kwargs=None):
     """Per control: value change → finished redraw, interleaved with the naive rebuild.
 
-    Every move is timed live; every :data:`NAIVE_EVERY`-th move also with the naive
-    rebuild, right before or after it (alternating). A move that raises is recorded
+    The live dashboard is drawn once first, as on display in a notebook. Every move is
+    timed live; every :data:`NAIVE_EVERY`-th move also with the naive rebuild, right
+    before or after it (alternating). A move that raises is recorded
     (``error``) and ends that control's moves.
     """
     import matplotlib.pyplot as plt
@@ -387,6 +388,9 @@ def time_dashboard(cls, moves, limit=None, kwargs=None):
     live = cls(**kwargs)
     naive = cls(**kwargs)
     detach(naive)
+    # Shown, as in a notebook: the figure is drawn once on display, before any slider moves
+    # (else the first move measured would pay the first draw, without a background to blit).
+    live.fig.canvas.draw()
     probe = DrawProbe(live.fig.canvas)
     out = {}
     hooks = set()
@@ -735,7 +739,8 @@ def markdown(report):
     if "dashboards" in details:
         lines += ["", "## Dashboards, per control", "",
                   "Value change (`dashboard.controls[name].value = v`) to a finished redraw, "
-                  "headless Agg. Live: `Dashboard._on_change` updates the artists and calls "
+                  "headless Agg. Live (drawn once before the first move, as on display): "
+                  "`Dashboard._on_change` updates the artists and calls "
                   "`canvas.draw_idle()`, which on Agg draws at once (a `draw_event` or a blit "
                   "is detected; only without one the suite calls `redraw()`/`canvas.draw()`). "
                   "Naive: what `interact` does on every change — a new figure, the "

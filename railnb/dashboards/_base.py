@@ -8,7 +8,9 @@ and then redraws. The redraw blits where it can: the artists a dashboard lists i
 else, so a slider move costs a few lines, not the axes, ticks and legend. When an
 update changes axis limits (detected automatically), only the axes whose limits
 changed are drawn again, into their own part of the background (the rest of it is
-kept), and a legend is drawn again only when what lies under it changed.
+kept), and a legend is drawn again only when what lies under it changed. Where an axes
+draws comes from cached parts (:mod:`._extents`), and a text drawn again at the same place
+over the same pixels is pasted, not rendered (:mod:`._textcache`).
 :meth:`Dashboard.fit_limits` rescales an axis only when the data leave it or shrink
 well inside it, so that most moves keep the limits and blit. Tests drive it headless with
 :meth:`Dashboard.set` and read the artists back; in JupyterLab (``%matplotlib

@@ -4,8 +4,7 @@ A dashboard that redraws one axes of several (its limits changed) repaints the r
 axes covered before and covers now, ticks and labels included, and every neighbour that
 reaches into it (:meth:`railnb.dashboards._base.Dashboard._redraw_axes`). Matplotlib's
 ``Axes.get_tightbbox`` gives that region; it lays out both axes' ticks and labels and
-the spines' ticks every time, 6–15 ms here, often more than half the cost of drawing the
-axes once.
+the spines' ticks every time: 6–15 ms here, about half the cost of drawing the axes.
 
 Yet a slider that rescales y leaves the x axis as it was. The extent is the union of
 
@@ -15,11 +14,12 @@ Yet a slider that rescales y leaves the x axis as it was. The extent is the unio
   are (the tick marks move along the spines, within the spines' own extent);
 * the titles and any unclipped artist (a text, an annotation), measured every time.
 
-:class:`AxesExtents` caches the first three by what they depend on (and the canvas size),
-so that a move that rescales one axis measures that axis only. An axes whose parts are
-not independent gets Matplotlib's whole ``get_tightbbox``: a spine moved into the data
-(its x axis would follow the y limits), a colorbar, or a title that Matplotlib places above
-the tick labels on each draw.
+Legends are left out: the dashboards keep them as pixels of their own, over everything.
+:class:`AxesExtents` caches the first three by what they depend on and by the axes' place
+(the canvas size, its position in the figure), so that a move that rescales one axis
+measures that axis only. An axes whose parts are not independent gets Matplotlib's whole
+``get_tightbbox``: a spine moved into the data (its x axis would follow the y limits), a
+colorbar, or a title that Matplotlib places above the tick labels on each draw.
 """
 
 from __future__ import annotations
@@ -40,12 +40,14 @@ class AxesExtents:
         self._parts: dict = {}  # axes -> {(part, its limits, canvas size): Bbox or None}
 
     def get(self, ax, limits, renderer, canvas_size):
-        """The extent of ``ax`` with ``limits`` ((xlim, ylim)) on a canvas of ``canvas_size``.
+        """The extent of ``ax`` with ``limits`` ((xlim, ylim)) on a canvas of ``canvas_size``
+        (width, height and origin, px), where the axes is now in the figure.
 
         Limits other than the current ones are put on the axes for the moment, without
         events and leaving autoscaling as it is."""
         cache = self._whole.setdefault(ax, {})
-        key = (limits, canvas_size)  # a resized canvas moves every axes
+        place = (canvas_size, tuple(ax.get_position().bounds))  # a resized canvas, a new layout
+        key = (limits, place)
         if key not in cache:
             if len(cache) >= self.size:
                 cache.clear()
@@ -54,14 +56,14 @@ class AxesExtents:
                 ax.set_xlim(limits[0], emit=False, auto=None)
                 ax.set_ylim(limits[1], emit=False, auto=None)
             try:
-                cache[key] = self._measure(ax, limits, renderer, canvas_size)
+                cache[key] = self._measure(ax, limits, renderer, place)
             finally:
                 if limits != now:
                     ax.set_xlim(now[0], emit=False, auto=None)
                     ax.set_ylim(now[1], emit=False, auto=None)
         return cache[key]
 
-    def _measure(self, ax, limits, renderer, canvas_size):
+    def _measure(self, ax, limits, renderer, place):
         if not composable(ax):
             return ax.get_tightbbox(renderer)
         parts = self._parts.setdefault(ax, {})
@@ -69,11 +71,11 @@ class AxesExtents:
             parts.clear()
         boxes = []
         for name, axis, lim in (("x", ax.xaxis, limits[0]), ("y", ax.yaxis, limits[1])):
-            key = (name, lim, canvas_size)
+            key = (name, lim, place)
             if key not in parts:
                 parts[key] = axis.get_tightbbox(renderer) if ax.axison and axis.get_visible() else None
             boxes.append(parts[key])
-        key = ("frame", canvas_size)
+        key = ("frame", place)
         if key not in parts:
             parts[key] = Bbox.union([ax.get_window_extent(renderer)]
                                     + [s.get_window_extent(renderer) for s in ax.spines.values()
