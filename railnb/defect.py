@@ -233,7 +233,13 @@ def peak_response(n):
     two neighbouring nodes (the winner can switch branch between them) and the ends.
     For n ≥ 10 the maximum lies within 1/(2n) of μ = ½, next to a node k/n of
     cos 2πnμ, so two Newton starts, k = ⌊n/2⌋ and ⌊n/2⌋ + 1, suffice, on the plain
-    cos 2πnμ − cos 2πμ (no sinc is needed that far from n = 1). The paper read its Table 1
+    cos 2πnμ − cos 2πμ (no sinc is needed that far from n = 1). Many n at once (≥ 4096,
+    as in a design map) skip the polishing where they can: below n = 100, μ*(n) is
+    interpolated (cubic Hermite, with the slope dμ*/dn of each branch) from a table every
+    1/512 in n, and y is evaluated there (a true value of y, equal to the polished
+    maximum to rounding); the table is built once (~0.25 s) and checked inside each of its intervals
+    against the polished maximum, and the n of the intervals where the winner changes
+    branch (about one in a thousand) are polished as above. The paper read its Table 1
     off a graph; the exact values differ from the printed ones by less than 0.02
     (``tests/test_defect.py``). The global maximum is 1.4709 at n ≈ 0.668,
     μ ≈ 0.926 (printed: 1.465 at 0.91 λ for n = 2/3).
@@ -245,7 +251,7 @@ def peak_response(n):
     (1.4708, 0.926)
     """
     n = _n(n)
-    peak, where = _fast_max(n.ravel(), _y_kernel)
+    peak, where = _y_max(n.ravel())
     # + 0.0 turns the -0.0 of y(0, n) into 0.0.
     return as_output(peak.reshape(n.shape) + 0.0), as_output(where.reshape(n.shape))
 
@@ -456,6 +462,91 @@ def _large_y_max(n):
     best = np.argmax(values, axis=1)  # the first, i.e. the left end, on a tie
     index = np.arange(n.size)
     return values[index, best], candidates[index, best]
+
+
+# -- many n at once: μ*(n) interpolated -----------------------------------------------------------
+
+#: Arrays of at least this many n (the design map, a benchmark) use the interpolated μ*(n):
+#: its table costs ~0.25 s once, what the polishing path spends on ~3·10⁵ n.
+_SPLINE_MIN_SIZE = 4096
+#: ... for n below this; above, the polishing path (_large_y_max).
+_SPLINE_TOP = 100.0
+_SPLINE_STEP = 1.0 / 512.0
+#: Where each interval of the table is checked, and how closely.
+_SPLINE_CHECKS = (0.25, 0.5, 0.75)
+_SPLINE_PEAK_TOL, _SPLINE_MU_TOL = 1e-13, 1e-10
+
+
+@functools.lru_cache(maxsize=None)
+def _spline_table():
+    """μ*(n) and h·dμ*/dn at the nodes k/512 of [0, 100 + 1/512] (by :func:`_fast_max`),
+    and which intervals the cubic Hermite interpolant of μ* may not be used in.
+
+    On a branch (one local maximum winning), μ*(n) is smooth: at an interior maximum
+    dμ*/dn = −y_μn / y_μμ (implicit functions; y_μn by a complex step in n, exact to
+    rounding), at an end 0. Where the winner changes branch between two nodes, or an
+    interior maximum reaches an end, the interpolant is wrong inside the interval; every
+    interval is checked at a quarter, half and three quarters of it against the polished
+    maximum, and marked bad unless y at the interpolated μ is within 1e-13 of it and μ
+    within 1e-10 (about one interval in a thousand is bad; ``tests/test_defect.py``).
+    """
+    h = _SPLINE_STEP
+    nodes = np.arange(0.0, _SPLINE_TOP + 2.0 * h, h)
+    peak, mu = _fast_max(nodes, _y_kernel)
+    tiny = 1e-30
+    y_mu_n = np.imag(_dy(mu, nodes + 1j * tiny)) / tiny
+    y_mu_mu = _d2y(mu, nodes, peak)
+    interior = (mu > 0.0) & (mu < 1.0) & (y_mu_mu < 0.0)
+    slope = np.where(interior, -y_mu_n / np.where(interior, y_mu_mu, -1.0), 0.0) * h
+    bad = np.zeros(nodes.size - 1, dtype=bool)
+    for fraction in _SPLINE_CHECKS:
+        at = nodes[:-1] + fraction * h
+        want_peak, want_mu = _fast_max(at, _y_kernel)
+        got_mu = _hermite(at, mu, slope)
+        bad |= ~((np.abs(_y(got_mu, at) - want_peak) <= _SPLINE_PEAK_TOL)
+                 & (np.abs(got_mu - want_mu) <= _SPLINE_MU_TOL))
+    for array in (mu, slope, bad):
+        array.flags.writeable = False
+    return mu, slope, bad
+
+
+def _hermite(n, mu, slope):
+    """The cubic Hermite interpolant of the table (μ* and h·dμ*/dn at k/512), in [0, 1]."""
+    s = n / _SPLINE_STEP
+    j = s.astype(np.intp)
+    t = s - j
+    m0, m1, d0, d1 = mu[j], mu[j + 1], slope[j], slope[j + 1]
+    rise = m1 - m0
+    x = m0 + t * (d0 + t * ((3.0 * rise - 2.0 * d0 - d1) + t * (d0 + d1 - 2.0 * rise)))
+    return np.clip(x, 0.0, 1.0, out=x)
+
+
+def _y_max(n):
+    """Maximum of y over the defect for a validated 1-D array of n, and where: many n
+    below 100 by the interpolated μ*(n), the rest by :func:`_fast_max`."""
+    if n.size < _SPLINE_MIN_SIZE:
+        return _fast_max(n, _y_kernel)
+    inside = n < _SPLINE_TOP
+    if inside.all():
+        return _spline_y_max(n)
+    peak, where = np.empty_like(n), np.empty_like(n)
+    peak[inside], where[inside] = _spline_y_max(n[inside])
+    peak[~inside], where[~inside] = _fast_max(n[~inside], _y_kernel)
+    return peak, where
+
+
+def _spline_y_max(n):
+    """Maximum of y over the defect for 0 ≤ n < 100 (validated 1-D array), and where: y at
+    the interpolated μ*(n) (:func:`_spline_table`), a true value of y; with μ within 1e-10
+    of its place, y is within |y''|·1e-20 of the maximum (the slope vanishes there), below
+    rounding. The n in a bad interval go to :func:`_fast_max`."""
+    mu, slope, bad = _spline_table()
+    x = _hermite(n, mu, slope)
+    peak = _y(x, n)
+    rework = np.flatnonzero(bad[(n / _SPLINE_STEP).astype(np.intp)])
+    if rework.size:
+        peak[rework], x[rework] = _fast_max(n[rework], _y_kernel)
+    return peak, x
 
 
 #: Above this n the maximum is searched only in windows around μ = 0, ½ and 1.

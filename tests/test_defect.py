@@ -217,6 +217,33 @@ def test_peak_acceleration_factor_is_the_max_magnitude(n):
     assert abs(defect.acceleration_factor(mu, n)) == pytest.approx(peak, abs=1e-14)
 
 
+def test_many_n_interpolated_equal_the_polished_maximum():
+    """Arrays of >= 4096 n below 100 take y at the interpolated μ*(n): it must agree with
+    the polishing path to rounding, on random n (across n = 100 too), on the table's nodes,
+    and in and next to every interval marked bad (where the winner changes branch)."""
+    mu, slope, bad = defect._spline_table()
+    h = defect._SPLINE_STEP
+    edges = np.flatnonzero(bad) * h
+    near = (edges[:, None] + h * np.array([-0.5, 0.001, 0.25, 0.5, 0.75, 0.999, 1.5])).ravel()
+    near = near[near >= 0.0]
+    rng = np.random.default_rng(11)
+    n = np.concatenate([rng.uniform(0.0, 120.0, 200_000), np.arange(0.0, 100.0, h)[::7], near])
+    assert n.size >= defect._SPLINE_MIN_SIZE
+    peak, where = defect.peak_response(n)
+    polished, polished_mu = defect._fast_max(n, defect._y_kernel)
+    np.testing.assert_allclose(peak, polished, rtol=0, atol=1e-13)
+    np.testing.assert_allclose(where, polished_mu, rtol=0, atol=1e-10)
+    np.testing.assert_allclose(defect.response(where, n), peak, rtol=0, atol=1e-15)  # y at μ
+    assert 0 < bad.sum() < 2e-3 * bad.size  # the branch changes: about one interval in 1000
+
+
+def test_interpolated_table_is_its_own_nodes():
+    mu, slope, bad = defect._spline_table()
+    nodes = np.arange(mu.size) * defect._SPLINE_STEP
+    np.testing.assert_array_equal(defect._hermite(nodes[:-1], mu, slope), mu[:-1])
+    assert not mu.flags.writeable and not bad.flags.writeable
+
+
 @pytest.mark.parametrize("low, high", [(0.0, 10.0), (9.0, 11.0), (10.0, 1000.0), (1e3, 1e6)])
 def test_fast_peak_equals_the_robust_search(low, high):
     # peak_response uses a table of μ*(n) (n < 10) or two starts k/n (n ≥ 10); the robust
