@@ -14,6 +14,7 @@ from matplotlib.font_manager import FontProperties  # noqa: E402
 
 from railnb.dashboards._extents import AxesExtents, composable  # noqa: E402
 from railnb.dashboards._textcache import TextCache  # noqa: E402
+from test_dashboards import _every_dashboard  # noqa: E402  (tests/ is on sys.path)
 
 
 @pytest.fixture
@@ -68,15 +69,19 @@ def _draw_call(renderer, painted):
     return original, calls
 
 
-def test_a_text_is_pasted_only_over_the_same_pixels(figure):
+@pytest.fixture
+def agg(figure):
+    """An Agg renderer with a drawn figure, a fresh cache, a gc and a font, and the pixels."""
     fig, _ = figure
     fig.canvas.draw()
     renderer = fig.canvas.get_renderer()
-    cache = TextCache()
-    original, calls = _draw_call(renderer, [(150, 150)])
-    gc, prop = renderer.new_gc(), FontProperties(size=10)
     pixels = np.asarray(renderer.buffer_rgba())
-    background = pixels.copy()
+    return renderer, TextCache(), renderer.new_gc(), FontProperties(size=10), pixels, pixels.copy()
+
+
+def test_a_text_is_pasted_only_over_the_same_pixels(agg):
+    renderer, cache, gc, prop, pixels, background = agg
+    original, calls = _draw_call(renderer, [(150, 150)])
     cache._draw(original, renderer, gc, 140.0, 152.0, "abc", prop, 0.0, False, None)
     drawn = pixels.copy()
     pixels[...] = background  # the next frame: the same background again
@@ -92,47 +97,30 @@ def test_a_text_is_pasted_only_over_the_same_pixels(figure):
     assert len(calls) == 3  # elsewhere: drawn
 
 
-def test_a_text_with_ink_outside_its_box_is_never_reused(figure):
-    fig, _ = figure
-    fig.canvas.draw()
-    renderer = fig.canvas.get_renderer()
-    cache = TextCache()
-    gc, prop = renderer.new_gc(), FontProperties(size=10)
-    r0, r1, c0, c1 = cache._box(renderer, 140.0, 152.0, "abc", prop, 0.0, False, (480, 640))
+def test_a_text_with_ink_outside_its_box_is_never_reused(agg):
+    renderer, cache, gc, prop, pixels, background = agg
+    r0, r1, c0, c1 = cache._box(renderer, 140.0, 152.0, "abc", prop, 0.0, False, pixels.shape)
     original, calls = _draw_call(renderer, [(150, 150), ((r0 + r1) // 2, c1 + 2)])  # 2 px outside
-    pixels = np.asarray(renderer.buffer_rgba())
-    background = pixels.copy()
     for _ in range(3):
         pixels[...] = background
         cache._draw(original, renderer, gc, 140.0, 152.0, "abc", prop, 0.0, False, None)
     assert len(calls) == 3 and cache.hits == 0
 
 
-def test_a_clipped_path_or_usetex_text_is_not_cached(figure):
-    fig, _ = figure
-    fig.canvas.draw()
-    renderer = fig.canvas.get_renderer()
-    cache = TextCache()
+def test_a_clipped_path_or_usetex_text_is_not_cached(agg):
+    from matplotlib.path import Path
+    from matplotlib.transforms import IdentityTransform, TransformedPath
+
+    renderer, cache, gc, prop, pixels, background = agg
     original, calls = _draw_call(renderer, [(150, 150)])
-    gc, prop = renderer.new_gc(), FontProperties(size=10)
     for _ in range(2):
+        pixels[...] = background
         cache._draw(original, renderer, gc, 140.0, 152.0, "abc", prop, 0.0, "TeX", None)
-    assert len(calls) == 2 and cache.hits == 0 and cache.misses == 0
-
-
-def _every_dashboard():
-    from railnb.dashboards.conclusions import ConclusionsDashboard
-    from railnb.dashboards.design_map import DesignMapDashboard
-    from railnb.dashboards.equation_of_motion import EquationOfMotionDashboard
-    from railnb.dashboards.high_speed import HighSpeedDashboard
-    from railnb.dashboards.isolated_defect import IsolatedDefectDashboard
-    from railnb.dashboards.passage import PassageDashboard
-    from railnb.dashboards.random_track import RandomTrackDashboard
-    from railnb.dashboards.static_load import StaticLoadDashboard
-
-    return [StaticLoadDashboard, EquationOfMotionDashboard, IsolatedDefectDashboard, HighSpeedDashboard,
-            ConclusionsDashboard, lambda: DesignMapDashboard(cells=60), PassageDashboard,
-            RandomTrackDashboard]
+    gc.set_clip_path(TransformedPath(Path.unit_rectangle(), IdentityTransform()))
+    for _ in range(2):
+        pixels[...] = background
+        cache._draw(original, renderer, gc, 140.0, 152.0, "abc", prop, 0.0, False, None)
+    assert len(calls) == 4 and cache.hits == 0 and cache.misses == 0
 
 
 @pytest.mark.parametrize("make", _every_dashboard(), ids=range(8))
