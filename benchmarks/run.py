@@ -65,7 +65,7 @@ SIZES = {
     "passage_reps": (15, 2),
     # Calls of railnb's passage per timed block: ~6 ms, as long as one solve_ivp call. Each
     # block starts after gc.collect() and the baseline's run, with the CPU caches cold; in a
-    # block of 20 calls (0.6 ms) that first call's ~0.25 ms was 40 % of the time. The cold
+    # block of 20 calls (0.9 ms) that first call's ~0.3 ms was a third of the time. The cold
     # first call is reported on its own.
     "passage_inner": (200, 2),
     "moves": (15, 2),
