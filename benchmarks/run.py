@@ -386,8 +386,8 @@ def time_dashboard(cls, moves, limit=None, kwargs=None):
 
     The live dashboard is drawn once first, as on display in a notebook. Every move is
     timed live; every :data:`NAIVE_EVERY`-th move also with the naive rebuild, right
-    before or after it (alternating). A move that raises is recorded
-    (``error``) and ends that control's moves.
+    before or after it (alternating). A move that raises is recorded (``error``) and
+    ends that control's moves.
     """
     import matplotlib.pyplot as plt
 

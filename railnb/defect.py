@@ -220,7 +220,8 @@ def peak_response(n):
     peak : float or ndarray
         max y, shaped like ``n``. [-]
     mu_at_peak : float or ndarray
-        The μ in [0, 1] where it occurs (the first one, on an exact tie). [-]
+        The μ in [0, 1] where it occurs (the first one, on an exact tie; where two maxima
+        tie to rounding, n a few ulp from an exact tie such as n = 7, either). [-]
 
     Notes
     -----

@@ -171,3 +171,76 @@ def test_parts_are_not_used_where_they_depend_on_each_other(figure):
     assert not composable(ax)
     colorbar = fig.colorbar(plt.cm.ScalarMappable(), ax=ax)
     assert not composable(colorbar.ax)
+
+
+def test_a_font_list_changed_at_run_time_is_drawn_anew(figure):
+    """The same FontProperties ('sans-serif') names other font files once the family list
+    changes: the cache must not paste the old glyphs."""
+    fig, ax = figure
+    canvas = fig.canvas
+    canvas.draw()
+    cache = TextCache()
+    cache.install(canvas.get_renderer())
+    canvas.draw()
+    with matplotlib.rc_context({"font.sans-serif": ["DejaVu Serif"]}):
+        canvas.draw()
+        shown = _pixels(canvas)
+        cache.enabled = False
+        canvas.draw()
+        np.testing.assert_array_equal(shown, _pixels(canvas))
+
+
+def test_mathtext_is_never_pasted(agg):
+    renderer, cache, gc, prop, pixels, background = agg
+    original, calls = _draw_call(renderer, [(150, 150)])
+    for _ in range(2):  # mathtext can put ink anywhere (\hspace): drawn every time
+        pixels[...] = background
+        cache._draw(original, renderer, gc, 140.0, 152.0, r"$\hspace{-8}W$", prop, 0.0, True, None)
+    assert len(calls) == 2 and cache.hits == cache.misses == 0
+
+
+def test_a_savefig_at_the_screen_dpi_is_not_taken_as_the_background():
+    """savefig(transparent=True) draws on the canvas's own renderer; the next blit must still
+    show the figure as on screen."""
+    import io
+
+    from railnb.dashboards.equation_of_motion import EquationOfMotionDashboard
+
+    dashboard = EquationOfMotionDashboard()
+    canvas = dashboard.fig.canvas
+    canvas.draw()
+    dashboard.fig.savefig(io.BytesIO(), format="png", transparent=True)
+    dashboard.set(damping_ratio=dashboard.controls["damping_ratio"].value + 0.01)
+    assert dashboard.redraws["blit"] == 1
+    shown = _pixels(canvas)
+    dashboard.text_cache.enabled = False
+    canvas.draw()
+    np.testing.assert_array_equal(shown, _pixels(canvas))
+    plt.close(dashboard.fig)
+
+
+def test_extents_count_tick_marks_out_of_view_and_follow_aligned_labels():
+    fig, (a1, a2) = plt.subplots(2, 1, figsize=(4.0, 5.0))  # one column: y labels align
+    a1.tick_params(right=True, top=True, length=10)
+    a1.set_xticks([0, 10])
+    a1.set_yticks([0, 10])
+    fig.canvas.draw()
+    renderer = fig.canvas.get_renderer()
+    extents, size = AxesExtents(), tuple(fig.bbox.bounds)
+    for limits in (((2.0, 3.0), (2.0, 3.0)), ((0.0, 10.0), (0.0, 10.0))):  # no tick in view, then two
+        got = extents.get(a1, limits, renderer, size)
+        a1.set_xlim(limits[0])
+        a1.set_ylim(limits[1])
+        want = a1.get_tightbbox(renderer)
+        assert got.x0 <= want.x0 + 1e-9 and got.y0 <= want.y0 + 1e-9
+        assert got.x1 >= want.x1 - 1e-9 and got.y1 >= want.y1 - 1e-9
+    np.testing.assert_allclose(got.extents, want.extents, atol=1e-9)  # ticks in view: equal
+    fig.align_ylabels([a1, a2])
+    a2.set_ylabel("aligned")
+    a1.set_ylabel("label")
+    assert not composable(a1)
+    extents.get(a1, (a1.get_xlim(), a1.get_ylim()), renderer, size)
+    a2.set_ylim(0, 1e6)  # wider tick labels on a2 move a1's label too
+    np.testing.assert_allclose(extents.get(a1, (a1.get_xlim(), a1.get_ylim()), renderer, size).extents,
+                               a1.get_tightbbox(renderer).extents, atol=1e-9)
+    plt.close(fig)

@@ -227,9 +227,9 @@ class Dashboard:
         labels included) is repainted exactly as a full draw would paint it: the figure
         patch, then every static artist that reaches into the region, in the figure's
         order. The rest of the saved background is kept. The extents come from
-        ``get_tightbbox``, which covers every pixel an axes draws, cached by the axes'
-        limits, in parts (:meth:`_extent`). An axes with a fixed aspect (its position would depend
-        on its limits) gets a full draw instead.
+        ``get_tightbbox``, which covers every pixel an axes draws, cached in parts by the
+        axes' limits (:meth:`_extent`). An axes with a fixed aspect (its position would
+        depend on its limits) gets a full draw instead.
         """
         if len(changed) == len(self.fig.axes):  # nothing to keep: a full draw is as cheap
             return False
@@ -295,9 +295,10 @@ class Dashboard:
         """After a full draw: save the background, then draw the animated artists."""
         canvas = self.fig.canvas
         renderer = event.renderer
-        # Only the canvas's own renderer is a valid background (not a savefig at
-        # another dpi or format).
-        own = renderer is getattr(canvas, "renderer", None)
+        # Only the canvas's own renderer, drawing for the screen, is a valid background: not
+        # a savefig at another dpi or format, nor one at the screen's dpi (which may draw a
+        # transparent or another face colour on the canvas's own renderer).
+        own = renderer is getattr(canvas, "renderer", None) and not canvas.is_saving()
         if own:
             self.text_cache.install(renderer)  # a resized canvas has a new renderer
         if not self._animated:

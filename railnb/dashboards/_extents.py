@@ -11,21 +11,24 @@ Yet a slider that rescales y leaves the x axis as it was. The extent is the unio
 * the x axis (its tick labels, label, offset text), which depends on the x limits alone;
 * the y axis, on the y limits alone;
 * the frame: the axes' box and its spines with their tick marks, which stay where they
-  are (the tick marks move along the spines, within the spines' own extent);
+  are (the tick marks move along the spines; the frame counts them as if one were in
+  view, as it nearly always is);
 * the titles and any unclipped artist (a text, an annotation), measured every time.
 
 Legends are left out: the dashboards keep them as pixels of their own, over everything.
 :class:`AxesExtents` caches the first three by what they depend on and by the axes' place
 (the canvas size, its position in the figure), so that a move that rescales one axis
 measures that axis only. An axes whose parts are not independent gets Matplotlib's whole
-``get_tightbbox``: a spine moved into the data (its x axis would follow the y limits), a
-colorbar, or a title that Matplotlib places above the tick labels on each draw.
+``get_tightbbox``: a fixed aspect, a spine moved into the data (its x axis would follow
+the y limits), a colorbar, labels aligned with another axes', or a title that Matplotlib
+places above the tick labels on each draw.
 """
 
 from __future__ import annotations
 
 from matplotlib.legend import Legend
 from matplotlib.spines import Spine
+from matplotlib.ticker import NullLocator
 from matplotlib.transforms import Bbox
 
 __all__ = ["AxesExtents"]
@@ -48,6 +51,8 @@ class AxesExtents:
         cache = self._whole.setdefault(ax, {})
         place = (canvas_size, tuple(ax.get_position().bounds))  # a resized canvas, a new layout
         key = (limits, place)
+        if _aligned(ax):  # its labels follow other axes' tick labels: nothing to keep
+            cache.clear()
         if key not in cache:
             if len(cache) >= self.size:
                 cache.clear()
@@ -77,7 +82,7 @@ class AxesExtents:
             boxes.append(parts[key])
         key = ("frame", place)
         if key not in parts:
-            parts[key] = Bbox.union([ax.get_window_extent(renderer)]
+            parts[key] = Bbox.union([_tick_reach(ax, renderer)]
                                     + [s.get_window_extent(renderer) for s in ax.spines.values()
                                        if s.get_visible()])
         boxes.append(parts[key])
@@ -87,13 +92,47 @@ class AxesExtents:
         return Bbox.union([b for b in boxes if b is not None and b._is_finite() and (b.width or b.height)])
 
 
+def _tick_reach(ax, renderer):
+    """The axes' box, grown on each side by the tick marks that stick out of it there.
+
+    Matplotlib grows a spine's extent by the length of its ticks when at least one is
+    drawn, i.e. in view; the frame is cached across limits, so it assumes one is, unless
+    the axis has no ticks at all (a NullLocator)."""
+    x0, y0, x1, y1 = ax.get_window_extent(renderer).extents
+    points = ax.get_figure(root=True).dpi / 72.0
+    for axis, (low, high) in ((ax.xaxis, ("y0", "y1")), (ax.yaxis, ("x0", "x1"))):
+        if not (ax.axison and axis.get_visible()):
+            continue
+        for tick, locator in ((axis.majorTicks[0], axis.get_major_locator()),
+                              (axis.minorTicks[0], axis.get_minor_locator())):
+            if isinstance(locator, NullLocator):  # never a tick to draw
+                continue
+            out = {"out": 1.0, "in": 0.0}.get(tick.get_tickdir(), 0.5) * tick.tick1line.get_markersize() * points
+            if tick.tick1line.get_visible():  # bottom or left
+                x0, y0 = (x0, y0 - out) if low == "y0" else (x0 - out, y0)
+            if tick.tick2line.get_visible():  # top or right
+                x1, y1 = (x1, y1 + out) if high == "y1" else (x1 + out, y1)
+    return Bbox([[x0, y0], [x1, y1]])
+
+
 def _titles(ax):
     return [t for t in (ax.title, getattr(ax, "_left_title", None), getattr(ax, "_right_title", None))
             if t is not None]
 
 
+def _aligned(ax) -> bool:
+    """Whether ``fig.align_xlabels``/``align_ylabels`` placed a label of ``ax`` by the tick
+    labels of other axes too (its extent then depends on their limits)."""
+    groups = getattr(ax.get_figure(root=True), "_align_label_groups", {})
+    return any(len(list(group.get_siblings(ax))) > 1 for group in groups.values())
+
+
 def composable(ax) -> bool:
     """Whether the extent of ``ax`` is the union of independent parts (module docstring)."""
+    if ax.get_aspect() != "auto":  # its box would follow its limits
+        return False
+    if _aligned(ax):
+        return False
     for spine in ax.spines.values():  # a colorbar's outline, a polar axes: not these parts
         if spine.spine_type not in ("left", "right", "bottom", "top") or spine.get_position() != ("outward", 0.0):
             return False

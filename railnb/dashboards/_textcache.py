@@ -11,7 +11,9 @@ string is drawn with a given font, colour, angle, clip and position, it keeps th
 of a box around it from before and after the drawing. The next time the same text is
 drawn at the same place over the same pixels, it writes the kept "after" pixels instead
 of rendering: Agg's text drawing is a function of the pixels under it and of those
-inputs alone, so the result is the same to the last bit. Over other pixels, it draws.
+inputs alone (with the settings that choose the font files), so the result is the same
+to the last bit. Over other pixels, it draws. Plain text only: mathtext and usetex are
+drawn every time, and so is a text clipped to a path.
 
 The box is the text's layout box plus half an em and 2 px on every side (glyphs may
 overhang their advance, antialiasing adds a pixel). At the first drawing it checks that
@@ -25,6 +27,7 @@ import math
 
 import matplotlib as mpl
 import numpy as np
+from matplotlib import font_manager
 
 try:  # Matplotlib's own cache of text metrics, which the layout of every Text has filled
     from matplotlib.text import _get_text_metrics_with_cache as _metrics
@@ -75,17 +78,18 @@ class TextCache:
         if mtext is not None:
             features, language = mtext.get_fontfeatures(), mtext.get_language()
             features = tuple(features) if features is not None else None
-        rc = mpl.rcParams
+            if isinstance(language, list):  # ranges of the text in other languages
+                language = tuple(tuple(item) for item in language)
         return (
             s, _font(prop), angle, ismath, float(x), float(y),
             tuple(gc.get_rgb()), gc.get_alpha(), gc.get_forced_alpha(), gc.get_antialiased(),
             gc.get_snap(), None if clip is None else tuple(clip.bounds), features, language,
-            renderer.dpi, renderer.width, renderer.height,
-            rc["text.hinting"], rc["text.hinting_factor"], rc["text.antialiased"],
+            renderer.dpi, renderer.width, renderer.height, _settings(),
         )
 
     def _draw(self, original, renderer, gc, x, y, s, prop, angle, ismath, mtext):
-        if ismath not in (False, True) or gc.get_clip_path()[0] is not None:
+        # Plain text only: mathtext can put ink anywhere (\hspace), usetex is not Agg's.
+        if ismath is not False or gc.get_clip_path()[0] is not None:
             return original(gc, x, y, s, prop, angle, ismath=ismath, mtext=mtext)
         key = self._key(renderer, gc, x, y, s, prop, angle, ismath, mtext)
         entry = self._entries.get(key)
@@ -151,6 +155,21 @@ class TextCache:
         m = int(math.ceil(self._em(prop, renderer))) + 2
         height, width = shape[:2]
         return max(r0 - m, 0), min(r1 + m, height), max(c0 - m, 0), min(c1 + m, width)
+
+
+#: The settings that choose the font files behind a family name, and how glyphs are drawn.
+_SETTINGS = ("font.family", "font.serif", "font.sans-serif", "font.monospace", "font.cursive",
+             "font.fantasy", "text.hinting", "text.hinting_factor", "text.antialiased",
+             "text.kerning_factor")
+
+
+def _settings():
+    """The rcParams of :data:`_SETTINGS` and the fonts Matplotlib knows: a font added or a
+    family list changed at run time changes the glyphs of the same FontProperties."""
+    rc = mpl.rcParams
+    values = tuple(rc[name] for name in _SETTINGS)
+    return tuple(tuple(v) if isinstance(v, list) else v for v in values) + (
+        len(font_manager.fontManager.ttflist), len(font_manager.fontManager.afmlist))
 
 
 def _font(prop):

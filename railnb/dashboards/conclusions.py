@@ -93,8 +93,8 @@ class ConclusionsDashboard(Dashboard):
         hs = [k * units.kn_per_mm_to_n_per_m(v["h"]) for k in STIFFNESS_FACTORS]
         # One call for the three stiffnesses: the peaks depend on n alone.
         n = np.minimum(lam / V / (2 * np.pi * np.sqrt(M / np.array(hs)[:, None])), defect.N_MAX)
-        peak = defect.peak_response(n.ravel())[0].reshape(n.shape)
-        fmax = defect.peak_acceleration_factor(n.ravel())[0].reshape(n.shape)
+        peak, _ = defect.peak_response(n)
+        fmax, _ = defect.peak_acceleration_factor(n)
         return [{
             "h": h,
             "n": n[i],
