@@ -54,9 +54,6 @@ class TextCache:
         self.misses = 0
         self._entries: dict = {}
 
-    def clear(self):
-        self._entries.clear()
-
     def install(self, renderer):
         """Wrap ``renderer.draw_text`` (once per renderer; a new canvas size makes a new one)."""
         if getattr(renderer, "_railnb_text_cache", None) is self:
