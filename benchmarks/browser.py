@@ -36,10 +36,19 @@ before, so on a busy machine the drag takes longer (``input_ms``, reported).
 **Where the time goes.** The page also logs the WebSocket messages, the PNGs that arrive
 and ipympl's ``toDataURL`` (it re-encodes the whole canvas as a PNG on every frame, for the
 saved notebook); the kernel logs every comm message it handles and every PNG it encodes
-(:mod:`benchmarks.kernel_probe`, wall clock, the page's ``timeOrigin`` is on the same
-clock). Per step: *kernel* (handling the messages: the dashboard's update and redraw, the
-PNG encoding apart), *browser after the PNG arrived* (decode, re-encode, draw), and the
-rest (widget front end, WebSocket, server, kernel queue).
+(:mod:`benchmarks.kernel_probe`, wall clock and CPU time; the page's ``timeOrigin`` is on
+the same clock). Per step: *kernel* (handling the messages: the dashboard's update and
+redraw, the PNG encoding apart; its CPU time beside: on a busy machine the rest of it the
+kernel waited for a core), *browser after the PNG arrived* (decode, re-encode, draw), and
+the rest (widget front end, WebSocket, server, kernel queue). Between two sliders every
+slider is set back to the notebook's value (in the kernel), so each is measured with the
+others as the notebook has them.
+
+**Variants.** ``browser:public-mpl`` opens each notebook a second time, in a tab and kernel
+of its own with ``RAILNB_PUBLIC_MPL=1`` (:data:`COMPARE`), and measures every slider on both
+tabs in turn: what the private Matplotlib path saves, by the wall clock and in kernel CPU.
+The timing constants (:data:`QUIET_MS` and the others) and the tab live in
+:mod:`benchmarks.browser_tab`.
 
 Goals (issue 14): key step p95 ≤ 100 ms on every slider, a drag settles ≤ 250 ms after
 release, and the median key step ≥ 1.5× faster than the baseline's.
