@@ -351,9 +351,17 @@ def open_notebook(page, server: Server, name: str) -> None:
     page.goto(server.url(f"/lab/tree/{name}", reset=""), wait_until="domcontentloaded")
     page.wait_for_selector(".jp-NotebookPanel .jp-Notebook", timeout=KERNEL_TIMEOUT)
     page.wait_for_function(_KERNEL_IDLE_JS, timeout=KERNEL_TIMEOUT, polling=200)
-    tab = page.locator(".jp-SideBar.jp-mod-left .lm-TabBar-tab.lm-mod-current")
-    if tab.count():
-        tab.first.click()
+    show_file_browser(page, False)
+
+
+def show_file_browser(page, shown: bool) -> None:
+    """Open or fold JupyterLab's file browser (the left side bar), by a click on its tab."""
+    tab = page.locator(".jp-SideBar.jp-mod-left .lm-TabBar-tab[data-id='filebrowser']").first
+    if ("lm-mod-current" in (tab.get_attribute("class") or "").split()) != shown:
+        tab.click()
+        page.wait_for_function(
+            "shown => !!document.querySelector('#filebrowser:not(.lm-mod-hidden)') === shown",
+            arg=shown, timeout=10_000)
 
 
 def run_all_cells(page) -> None:
