@@ -113,15 +113,18 @@ def _tick_reach(ax, renderer):
     for axis, (low, high) in ((ax.xaxis, ("y0", "y1")), (ax.yaxis, ("x0", "x1"))):
         if not (ax.axison and axis.get_visible()):
             continue
+        below = above = 0.0  # the longest tick mark out of each side (major and minor overlap)
         for tick, locator in ((axis.majorTicks[0], axis.get_major_locator()),
                               (axis.minorTicks[0], axis.get_minor_locator())):
             if isinstance(locator, NullLocator):  # never a tick to draw
                 continue
             out = {"out": 1.0, "in": 0.0}.get(tick.get_tickdir(), 0.5) * tick.tick1line.get_markersize() * points
             if tick.tick1line.get_visible():  # bottom or left
-                x0, y0 = (x0, y0 - out) if low == "y0" else (x0 - out, y0)
+                below = max(below, out)
             if tick.tick2line.get_visible():  # top or right
-                x1, y1 = (x1, y1 + out) if high == "y1" else (x1 + out, y1)
+                above = max(above, out)
+        x0, y0 = (x0, y0 - below) if low == "y0" else (x0 - below, y0)
+        x1, y1 = (x1, y1 + above) if high == "y1" else (x1 + above, y1)
     return Bbox([[x0, y0], [x1, y1]])
 
 
