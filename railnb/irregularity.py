@@ -876,7 +876,11 @@ def track_deflection(eta, spacing, speed, h, m_nsm, m_track, damping_ratio, *, f
     case-study track at 120 km/h (German low, ζ = 0.1) σ_F of :func:`force_increment`
     comes out 4.8 % low with Δx = 0.1 m, 1.2 % low with 0.05 m and 0.3 % low with
     0.025 m (σ_P 4.5, 1.1 and 0.3 %; over the whole length of a :func:`random_profile`
-    whatever the seed, its amplitudes being fixed).
+    whatever the seed, its amplitudes being fixed). Keep also ≥ 10 steps Δt = Δx/V per
+    natural period T_n: the kinks of the piecewise-linear profile kick the track once a
+    step, and at the samples their response cancels part of the smooth profile's. At
+    20 km/h on that track (T_n = 25.7 ms) Δx = 0.05 m gives 2.9 steps per T_n and σ_F
+    42 % low, Δx = 0.01 m 14 steps and 1.6 % low (``tests/test_irregularity.py``).
 
     Examples
     --------
@@ -909,12 +913,13 @@ def force_increment(eta, spacing, speed, h, m_nsm, m_track, damping_ratio, *, fo
     ----------
     eta, spacing, speed, h, m_nsm, m_track, damping_ratio, from_rest
         As in :func:`track_deflection`. [m], [m], [m/s], [N/m], [kg], [kg], [-]
-    force : {"track", "contact"}, optional
-        Which force (default the force into the track). [-]
+    force : {"track", "contact"} or tuple of them, optional
+        Which force (default the force into the track); a tuple such as
+        ``("track", "contact")`` returns each, from one run. [-]
 
     Returns
     -------
-    ndarray
+    ndarray or tuple of ndarray
         F or P at t_j = j·spacing/speed, positive when the track is pressed further down
         (F) or the wheel presses harder on the rail (P). [N]
 
@@ -935,12 +940,14 @@ def force_increment(eta, spacing, speed, h, m_nsm, m_track, damping_ratio, *, fo
     >>> round(float(force_increment(p.eta, 0.1, *track, force="contact").std()) / 1e3, 2)
     12.24
     """
-    force = _force(force)
+    several = isinstance(force, (tuple, list))
+    forces = [_force(f) for f in (force if several else (force,))]
     state, (h, m, mt, zeta) = _respond(eta, spacing, speed, h, m_nsm, m_track, damping_ratio, from_rest)
     F = h * state.z + 2.0 * zeta * np.sqrt(h * (m + mt)) * state.dz
-    if force == "track":
-        return F
-    return m / (m + mt) * (F - mt * state.ddeta)
+    out = {"track": F}
+    if "contact" in forces:
+        out["contact"] = m / (m + mt) * (F - mt * state.ddeta)
+    return tuple(out[f] for f in forces) if several else out[forces[0]]
 
 
 def confidence(coverage):

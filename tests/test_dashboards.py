@@ -264,12 +264,13 @@ def test_partial_redraw_draws_only_the_changed_axes():
 
 
 def test_random_track_long_stiff_light_corner_regression():
-    """wavelength 60 m, h_TRACK 300 kN/mm, m_NSM 0.3 t: the 20 km/h end of the speed sweep has
-    n ≈ 1100, which peak_response used to refuse (n ≤ 1000), crashing the dashboard."""
+    """wavelength 60 m, the stiffest layers, m_NSM 0.3 t and no track mass: the 20 km/h end of
+    the speed sweep has n > 1000, which peak_response used to refuse, crashing the dashboard."""
     from railnb.dashboards.random_track import RandomTrackDashboard
 
     d = RandomTrackDashboard()
-    d.set(wavelength=60.0, h_track=300.0, m_nsm=0.3)
+    d.set(wavelength=60.0, rail_pad=2000.0, sleeper=10000.0, ballast=500.0, subgrade=500.0, m_nsm=0.3, m0=0.0)
+    assert 60.0 / (20 / 3.6) / d.state()["track"].natural_period > 1000
     assert np.all(np.isfinite(d.sweep_defect.get_ydata()))
     plt.close(d.fig)
 

@@ -217,6 +217,27 @@ def test_time_domain_sigma_matches_frequency_domain_sigma(force):
         assert dq.std() == pytest.approx(ir.load_std(LOW, V, H, M_NSM, M_TRACK, 0.1, force=force), rel=0.005)
 
 
+def test_time_domain_needs_steps_short_against_the_natural_period():
+    # At 20 km/h a sample passes every 9 ms, 2.9 per T_n at Δx = 0.05 m: the kinks of the
+    # piecewise-linear profile take 42 % off σ_F at the samples; 14 per T_n (Δx = 0.01 m) 1.6 %.
+    V = 20 / 3.6
+    sigma = ir.load_std(LOW, V, H, M_NSM, M_TRACK, 0.1)
+    ratio = {}
+    for dx in (0.05, 0.01):
+        p = ir.random_profile(LOW, 500.0, dx, seed=1)
+        ratio[dx] = ir.force_increment(p.eta, dx, V, H, M_NSM, M_TRACK, 0.1).std() / sigma
+    assert ratio[0.05] == pytest.approx(0.58, abs=0.01)
+    assert ratio[0.01] == pytest.approx(0.984, abs=0.002)
+
+
+def test_both_forces_from_one_run():
+    p = ir.random_profile(LOW, 400.0, 0.05, seed=4)
+    args = (p.eta, 0.05, 200 / 3.6, H, M_NSM, M_TRACK, 0.1)
+    F, P = ir.force_increment(*args, force=("track", "contact"))
+    np.testing.assert_array_equal(F, ir.force_increment(*args))
+    np.testing.assert_array_equal(P, ir.force_increment(*args, force="contact"))
+
+
 def test_time_domain_sigma_on_a_band():
     band = (2 * np.pi / 20.0, 2 * np.pi / 1.0)
     p = ir.random_profile(LOW, 1000.0, 0.05, seed=3, band=band)
