@@ -4,7 +4,7 @@ import matplotlib.pyplot
 import numpy as np
 import pytest
 
-from railnb import design, export, units
+from railnb import design, export, units, winkler
 from railnb.dashboards.design_map import CONTACT_SPEEDS_KMH, DesignMapDashboard
 from railnb.presets import CASE_STUDY, LAYER_NAMES
 
@@ -150,3 +150,41 @@ def test_load_bands_are_matplotlibs_fill_between():
     for a, b in zip(got, want):
         np.testing.assert_array_equal(a, b)
     matplotlib.pyplot.close(fig)
+
+
+def test_track_critical_speed_is_the_beams_and_far_above_the_case_study(dash):
+    """The read-out's c_cr is railnb.winkler's for the rail on the layers (k = ρ/ℓ) with m₀ as
+    the beam's mass; on the case study it is far above the map, on a soft heavy corner it is
+    not, and the dashboard says what that leaves out."""
+    dash.set(**{name: units.n_per_m_to_kn_per_mm(x) for name, x in zip(LAYER_NAMES, CASE_STUDY.layers)},
+             m_nsm=1.0, m0=CASE_STUDY.m0, sagitta=1.0, Q=112.5, speed=300.0, wavelength=5.35)
+    ts = dash.track()
+    c_cr = winkler.critical_speed(CASE_STUDY.E, CASE_STUDY.J, CASE_STUDY.m0, ts.rho / CASE_STUDY.spacing)
+    assert dash.critical_speed(ts) == pytest.approx(c_cr, rel=1e-12)
+    assert 370.0 < c_cr < 390.0  # m/s: 1361 km/h, 3.4 times the map's fastest speed
+    assert "track critical speed c_cr" in dash.readout.value and "1361" in dash.readout.value
+    assert "critical speed c_cr =" not in dash.message.value
+    dash.set(rail_pad=20.0, sleeper=200.0, ballast=10.0, subgrade=5.0, m0=1000.0, speed=350.0)
+    c_soft = dash.critical_speed(dash.track())
+    assert c_soft * 3.6 < 400.0
+    assert "track critical speed" in dash.message.value
+    dash.set(**{name: units.n_per_m_to_kn_per_mm(x) for name, x in zip(LAYER_NAMES, CASE_STUDY.layers)},
+             m0=CASE_STUDY.m0, speed=300.0)
+
+
+def test_no_control_is_decorative():
+    d = DesignMapDashboard(cells=60)
+
+    def snapshot():
+        lines = [np.array(data, dtype=float).copy() for ax in d.fig.axes for line in ax.get_lines()
+                 for data in (line.get_xdata(), line.get_ydata())]
+        return lines + [d.percent.copy()]
+
+    for name, control in d.controls.items():
+        before = snapshot()
+        original = control.value
+        d.set(**{name: control.min + 0.37 * (control.max - control.min)})
+        changed = any(not np.allclose(a, b, equal_nan=True) for a, b in zip(before, snapshot()))
+        assert changed, f"control {name!r} changes no line and not the map"
+        d.set(**{name: original})
+    matplotlib.pyplot.close(d.fig)

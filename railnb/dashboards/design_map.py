@@ -19,7 +19,7 @@ import matplotlib
 import matplotlib.colors as mcolors
 import numpy as np
 
-from .. import design, units
+from .. import design, units, winkler
 from ..presets import CASE_STUDY
 from ._base import Dashboard, slider
 from ._controls import defect_sliders, fmt, layer_sliders, mass_sliders, track_state, wheel_load_slider
@@ -31,7 +31,7 @@ __all__ = ["DesignMapDashboard", "MAP_SPEED_KMH", "MAP_WAVELENGTH", "COLOUR_RANG
 MAP_SPEED_KMH = (50.0, 400.0)
 #: Wavelength range of the map. [m]
 MAP_WAVELENGTH = (1.0, 60.0)
-#: The fixed colour range of the map: ΔQ/Q from 0.01 % to 100 % (four decades). A fixed
+#: The fixed colour range of the map: F_max/Q from 0.01 % to 100 % (four decades). A fixed
 #: scale reads the same whatever the sliders say, and lets slider moves blit the image
 #: instead of redrawing the colour bar. [%]
 COLOUR_RANGE = (1e-2, 1e2)
@@ -112,7 +112,7 @@ class DesignMapDashboard(Dashboard):
             origin="lower",
             aspect="auto",
             extent=_edges(self.speed_kmh) + _edges(self.wavelength),  # cell centres on the axes
-            cmap=matplotlib.colormaps["magma"].with_extremes(over="white"),  # ΔQ > 100 % Q
+            cmap=matplotlib.colormaps["magma"].with_extremes(over="white"),  # F_max > 100 % Q
             norm=mcolors.LogNorm(*COLOUR_RANGE),
             interpolation="nearest",
             interpolation_stage="rgba",  # coloured, then resampled: as the RGBA handed over below
@@ -202,6 +202,15 @@ class DesignMapDashboard(Dashboard):
         index[bad] = N + 2
         return self._colours[index]
 
+    def critical_speed(self, ts):
+        """The track critical speed c_cr of the rail on its foundation (:func:`railnb.winkler.critical_speed`),
+        k = ρ_total/ℓ, with the track mass per metre m₀ of the slider as the beam's mass; ∞ for
+        m₀ = 0. A property of the track alone, not of the defect: compare it with V*. [m/s]"""
+        m0 = self.values()["m0"]
+        if m0 <= 0.0:
+            return np.inf
+        return float(winkler.critical_speed(self.case.E, self.case.J, m0, ts.rho / self.case.spacing))
+
     def reaction_ratio(self, ts):
         return ts.rho / ts.h  # Ā = ρ/h_TRACK (Eq. 2 and 8)
 
@@ -242,11 +251,18 @@ class DesignMapDashboard(Dashboard):
         lift = design.contact_loss_sagitta(V, v["wavelength"], Q, ts.h, ts.m_nsm, ts.m_track)
         at_vstar = units.ms_to_kmh(design.resonance_speed(v["wavelength"], ts.h, ts.m_nsm, ts.m_track))
         lam_star = design.worst_wavelength(V, ts.h, ts.m_nsm, ts.m_track)
+        c_cr = self.critical_speed(ts)
+        beam = float(winkler.dynamic_amplification(min(V / c_cr, 0.999), 0.0)) if np.isfinite(c_cr) else 1.0
         if alpha >= lift:
             self.warn(f"The wheel lifts off the rail: at this speed and wavelength the contact force "
                       f"reaches −Q (on the straight) from a sagitta of {units.m_to_mm(lift):.2g} mm on, "
                       "on the dip or in the ringing after it; the linear model (Eq. 5) cannot follow "
                       "the wheel in the air (see the beam model with Hertz contact, notebook 09).")
+        elif beam > 1.05:
+            self.warn(f"V is {100 * V / c_cr:.0f} % of the track critical speed c_cr = "
+                      f"{units.ms_to_kmh(c_cr):.0f} km/h of this soft, heavy track: the moving load alone "
+                      f"bends the rail {beam:.2f} times as far as at rest (Winkler beam, undamped), which "
+                      "the one-spring model of the paper leaves out.")
         elif not MAP_SPEED_KMH[0] <= at_vstar <= MAP_SPEED_KMH[1]:
             self.warn(f"V* = {at_vstar:.0f} km/h for λ = {v['wavelength']:g} m is off the map: "
                       "long defects excite the track most only far above today's speeds.")
@@ -257,6 +273,7 @@ class DesignMapDashboard(Dashboard):
             ("force into the track F_max/Q", fmt(100 * point.dynamic / Q, "%")),
             ("contact force P_max/Q", fmt(100 * at_contact.dynamic / Q, "%")),
             ("defect resonance speed V* (this λ)", fmt(at_vstar, "km/h")),
+            ("track critical speed c_cr (beam, m₀)", fmt(units.ms_to_kmh(self.critical_speed(ts)), "km/h")),
             ("worst wavelength λ* (this V)", fmt(lam_star, "m")),
             ("wheel lifts off from a sagitta of", fmt(units.m_to_mm(lift), "mm")),
             ("load on the track Q + Q_I + F_max", fmt(point.total / 1e3, "kN")),
