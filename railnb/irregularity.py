@@ -413,13 +413,13 @@ def profile_variance(spectrum: Spectrum, band=None) -> float:
 def random_profile(spectrum: Spectrum, length, spacing, seed=None, band=None) -> Profile:
     """A random vertical profile with the given spectrum: sum of cosines by inverse FFT.
 
-    .. math:: \\eta(x_j) = \\sum_{k} a_k \\cos(\\Omega_k x_j + \\varphi_k), \\qquad
+    .. math:: \\eta(x_j) = \\sum_{k} a_k \\cos(\\Omega_k x_j + \\epsilon_k), \\qquad
               a_k^2 = 2 \\int_{\\Omega_k - \\Delta\\Omega/2}^{\\Omega_k + \\Delta\\Omega/2} S\\, d\\Omega
               \\approx 2\\, S(\\Omega_k)\\, \\Delta\\Omega, \\qquad
               \\Omega_k = k\\, \\Delta\\Omega, \\quad \\Delta\\Omega = \\frac{2\\pi}{N \\Delta x}
 
     over the bins that meet the band (each integral cut to the band, in closed form),
-    with independent phases φ_k uniform on [0, 2π) drawn from
+    with independent phases ε_k uniform on [0, 2π) drawn from
     ``numpy.random.default_rng(seed)``; evaluated with ``numpy.fft.irfft``.
 
     Parameters
