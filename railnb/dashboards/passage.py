@@ -78,7 +78,7 @@ class PassageDashboard(Dashboard):
             "speed": speed_slider(),
             "wavelength": wavelength_slider(),
             "sagitta": sagitta_slider(),
-            "damping": slider("damping ratio ζ [-] (illustrative)", DEFAULT_DAMPING, 0.0, 0.5, 0.005, ".3f"),
+            "damping": slider("damping ζ (illustrative) [-]", DEFAULT_DAMPING, 0.0, 0.5, 0.005, ".3f"),
             "Q": wheel_load_slider(case),
             **layer_sliders(case),
             **mass_sliders(case),
