@@ -21,11 +21,11 @@ Modules, in the paper's order:
 Beyond the paper:
 
 * :mod:`railnb.shock_spectrum` — the shock response spectrum of the defect.
-* :mod:`railnb.design` — critical speed, worst wavelength, total wheel load.
+* :mod:`railnb.design` — the defect resonance speed, worst wavelength, total load (both forces), lift-off.
 * :mod:`railnb.limits` — limits of the standards as one table (FRA 49 CFR 213.63/.331,
   EN 13848-5, EN 14363, Bane NOR), each with its source and status, and the dip in
   their quantities: chord mid-ordinates, D1/D2 mean-to-peak values, allowable sagittas.
-* :mod:`railnb.irregularity` — random rail surfaces and the statistics of the load.
+* :mod:`railnb.irregularity` — random rail surfaces and the statistics of both forces over a wavelength band.
 * :mod:`railnb.methods` — Eisenmann's factor and Jenkins' P1/P2, for comparison.
 * :mod:`railnb.winkler` — a load moving on an infinite rail on a viscoelastic Winkler
   foundation: the track critical speed, the deflection, the dynamic amplification.
