@@ -35,7 +35,8 @@ from __future__ import annotations
 import ipywidgets as widgets
 import numpy as np
 from matplotlib.ticker import MaxNLocator
-from scipy.integrate import cumulative_simpson
+from matplotlib.patches import Rectangle
+from scipy.integrate import cumulative_trapezoid
 
 from .. import dynamics, irregularity, methods, units
 from ..presets import CASE_STUDY
@@ -280,8 +281,11 @@ class RandomTrackDashboard(Dashboard):
         nan = np.full(BAND_POINTS, np.nan)
         (self.band_track,) = ab.plot(nan, nan, color="C1", lw=1.8, label="σ_F")
         (self.band_contact,) = ab.plot(nan, nan, color="C4", lw=1.8, label="σ_P")
-        self.band_short_shade = ab.axvspan(0.1, 0.2, color="0.85", zorder=0)
-        self.band_long_shade = ab.axvspan(100.0, 200.0, color="0.85", zorder=0)
+        # The left-out wavelengths: full-height rectangles in data x, axes y (what axvspan makes
+        # on Matplotlib ≥ 3.9; before, it made a polygon).
+        self.band_short_shade, self.band_long_shade = (
+            ab.add_patch(Rectangle((x0, 0.0), x0, 1.0, transform=ab.get_xaxis_transform(), color="0.85", zorder=0))
+            for x0 in (0.1, 100.0))
         self.band_resonance = ab.axvline(1.0, color="k", lw=0.9, ls=":", label="V·T_n")
         (self.band_marks,) = ab.plot([], [], "o", color="0.2", ms=4)
         ab.set_xscale("log")
@@ -350,15 +354,16 @@ class RandomTrackDashboard(Dashboard):
 
     def band_curves(self, s: dict) -> dict:
         """σ_F and σ_P over [λ, λ_max] against the short end λ, on :data:`BAND_POINTS` λ from the
-        spectrum's shortest valid wavelength to λ_max (cumulative Simpson of
-        :func:`railnb.irregularity.load_density` in ln Ω). [m], [N]"""
+        spectrum's shortest valid wavelength to λ_max: the cumulative trapezoid of
+        :func:`railnb.irregularity.load_density` in ln Ω on four times as many points, every
+        fourth kept (relative error below 1e-4 against quadrature, tests). [m], [N]"""
         lo, hi = s["spectrum"].band
-        omega = np.geomspace(s["band"][0], hi, BAND_POINTS)
+        omega = np.geomspace(s["band"][0], hi, 4 * (BAND_POINTS - 1) + 1)
         u = np.log(omega)
-        out = {"wavelength": 2.0 * np.pi / omega}
+        out = {"wavelength": 2.0 * np.pi / omega[::4]}
         for force in irregularity.FORCES:
             density = irregularity.load_density(omega, s["spectrum"], s["speed"], *self._track_args(s), force)
-            out[force] = np.sqrt(np.maximum(cumulative_simpson(density * omega, x=u, initial=0.0), 0.0))
+            out[force] = np.sqrt(cumulative_trapezoid(density * omega, x=u, initial=0.0)[::4])
         return out
 
     def sweep(self, s: dict) -> dict:
@@ -460,7 +465,7 @@ class RandomTrackDashboard(Dashboard):
 
     @staticmethod
     def _set_span(span, x0, x1):
-        """Move an ``axvspan`` rectangle to [x0, x1] (empty when x1 ≤ x0)."""
+        """Move a shade (a full-height rectangle) to [x0, x1] (empty when x1 ≤ x0)."""
         x1 = max(x1, x0)
         span.set_x(x0)
         span.set_width(x1 - x0)
