@@ -12,7 +12,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from .. import defect, design, shock_spectrum, units
+from .. import defect, shock_spectrum, units
 from ..presets import CASE_STUDY
 from ._base import Dashboard, slider
 from ._controls import (
@@ -213,7 +213,10 @@ class PassageDashboard(Dashboard):
         out["track_spectrum_here"] = shock_spectrum.force_spectrum(n, zeta, force="track")
         # The jump of P where the dip's curvature jumps: (m_TRACK/M)·F₀/(2n²).
         out["jump"] = (1.0 - r) / (2.0 * n * n) * out["F0"]
-        out["lift_sagitta"] = design.contact_loss_sagitta(V, lam, Q, ts.h, ts.m_nsm, ts.m_track, zeta)
+        # design.contact_loss_sagitta, from the spectrum just computed (the tests check the two agree):
+        # the wheel lifts off where α·h_TRACK·(m_NSM/M)·|min P/F₀| reaches Q.
+        low = float(out["contact_spectrum_here"].overall_min)
+        out["lift_sagitta"] = Q / (ts.h * r * -low) if low < 0.0 else np.inf
         return out
 
     def live_spectrum(self, zeta):
