@@ -134,16 +134,19 @@ def _full_draw(any_dashboard):
 
 
 def test_fit_figure_keeps_proportions_within_bounds():
-    d = PassageDashboard()  # 11 x 4.4 in at 100 dpi: 1100 x 440 px
+    d = PassageDashboard()
+    w0, h0 = d.fig.get_size_inches() * d.fig.dpi  # as designed, in px at 100 dpi
+    assert w0 == pytest.approx(1100.0)  # the numbers below are for a figure 1100 px wide
     d.widget
     slack = Dashboard.SLACK
-    assert d.fit_figure(824) == pytest.approx((800.0, 320.0))  # the room less the slack
-    assert d.fig.get_size_inches() == pytest.approx((8.0, 3.2))
-    assert d.fit_figure(5000) == pytest.approx((1100.0, 440.0))  # never wider than designed
-    assert d.fit_figure(1100) == pytest.approx((1100.0, 440.0))  # designed width, if it fits
-    assert d.fit_figure(10) == pytest.approx((550.0, 220.0))  # never narrower than MIN_SCALE
+    r = h0 / w0
+    assert d.fit_figure(824) == pytest.approx((800.0, 800.0 * r))  # the room less the slack
+    assert d.fig.get_size_inches() == pytest.approx((8.0, 8.0 * r))
+    assert d.fit_figure(5000) == pytest.approx((w0, h0))  # never wider than designed
+    assert d.fit_figure(1100) == pytest.approx((w0, h0))  # designed width, if it fits
+    assert d.fit_figure(10) == pytest.approx((550.0, 550.0 * r))  # never narrower than MIN_SCALE
     d.figure_fit.width = 990 + slack  # what the browser reports
-    assert d.fig.get_size_inches() == pytest.approx((9.9, 3.96))
+    assert d.fig.get_size_inches() == pytest.approx((9.9, 9.9 * r))
     assert d.figure_fit.fitted == 990 + slack  # and what the browser is told back
     plt.close(d.fig)
 

@@ -108,7 +108,7 @@ class ConclusionsDashboard(Dashboard):
         self.vline = self.ax.axvline(0.0, color="0.5", lw=0.8)
         self.vline_a = self.ax_a.axvline(0.0, color="0.5", lw=0.8)
         self.ax.set_xlabel("speed V [km/h]")
-        self.ax.set_ylabel("largest force increment on the defect [% of Q]")
+        self.ax.set_ylabel("largest force increment\non the defect [% of Q]")
         self.ax.set_xlim(x[0], x[-1])
         self.ax.legend(fontsize="x-small", loc="upper left")
         self.ax_a.set_xscale("log")
@@ -125,7 +125,7 @@ class ConclusionsDashboard(Dashboard):
         self.ax_a.yaxis.set_minor_locator(matplotlib.ticker.LogLocator(subs=(2.0, 5.0)))
         self.ax_a.xaxis.set_minor_locator(matplotlib.ticker.NullLocator())
         self.ax_a.set_xlabel("speed V [km/h]")
-        self.ax_a.set_ylabel("track's acceleration |z''|max on the defect [g]")
+        self.ax_a.set_ylabel("track's acceleration |z''|max\non the defect [g]")
         self.ax_a.legend(fontsize="small", loc="upper left")
 
     def animated_artists(self):

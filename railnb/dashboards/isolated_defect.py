@@ -66,7 +66,7 @@ class IsolatedDefectDashboard(Dashboard):
                                         fontsize="small", ha="center", va="bottom")
         self.ax.axhline(0.0, color="0.6", lw=0.8)
         self.ax.set_xlabel("μ = x/λ (position on the defect)")
-        self.ax.set_ylabel("y = (M/m_NSM)·z/α, z the track deflection (Eq. 10)")
+        self.ax.set_ylabel("y = (M/m_NSM)·z/α (Eq. 10)\nz the track deflection")
         self.ax.set_xlim(0.0, 1.0)
         self.ax.set_ylim(-1.6, 1.6)
         self.ax.legend(loc="lower left", fontsize="x-small", ncol=3)

@@ -88,7 +88,7 @@ class PassageDashboard(Dashboard):
 
     # -- figure -------------------------------------------------------------------------
     def build(self):
-        grid = self.fig.add_gridspec(2, 2, width_ratios=(1.1, 1.0), hspace=0.12, wspace=0.25)
+        grid = self._grid = self.fig.add_gridspec(2, 2, width_ratios=(1.1, 1.0), hspace=0.12)
         self.ax = self.fig.add_subplot(grid[0, 0])
         self.force_ax = self.fig.add_subplot(grid[1, 0], sharex=self.ax)
         self.spec = self.fig.add_subplot(grid[0, 1])
@@ -106,7 +106,7 @@ class PassageDashboard(Dashboard):
                                    label="residual peak")
         ax.set_xlim(FORCE_MU[0], PASSAGE_MU[-1])
         ax.set_ylim(-1.8, 1.8)
-        ax.set_ylabel("track deflection y = (M/m_NSM)·z/α")
+        ax.set_ylabel("track deflection y [-]")
         ax.tick_params(labelbottom=False)
         ax.legend(loc="upper left", fontsize="x-small", ncol=2)
 
@@ -166,7 +166,13 @@ class PassageDashboard(Dashboard):
         cs.legend(loc="upper right", fontsize="x-small", ncol=2)
 
     def layout(self):
-        self.fig.subplots_adjust(left=0.075, right=0.985, top=0.98, bottom=0.08)
+        # margins in pixels, for the labels' fixed font size (fixed fractions of the figure cut
+        # them when it is fitted narrower than designed)
+        w, h = self.fig.get_size_inches() * self.fig.dpi
+        left, right, gap = 70, 16, 90  # [px]; gap: the right column's tick and axis labels
+        mean_width = (w - left - right - gap) / 2
+        self._grid.update(left=left / w, right=1 - right / w, top=1 - 13 / h, bottom=48 / h,
+                          wspace=gap / mean_width)
 
     def animated_artists(self):
         return [self.eq10, self.line, self.primary, self.residual, self.track_line, self.contact_line,
