@@ -426,7 +426,7 @@ def build_case(rail="60E1", sleeper="concrete mono-block", pad="medium", ballast
 
     .. math:: \\frac{1}{\\rho} = \\frac{1}{\\rho_{pad}} + \\frac{1}{\\rho_{sleeper}}
               + \\frac{1}{\\rho_{ballast}} + \\frac{1}{\\rho_{subgrade}}, \\qquad
-              m_0 = m_{rail} + s\\,\\frac{m_{sleeper}/2}{\\ell},
+              m_0 = m_{rail} + \\mathrm{sleeper\\ share}\\cdot\\frac{m_{sleeper}/2}{\\ell},
 
     and h_TRACK, m_TRACK by Eq. (8) from ρ, E, J, ℓ and m₀.
 
@@ -439,8 +439,10 @@ def build_case(rail="60E1", sleeper="concrete mono-block", pad="medium", ballast
     subgrade : {"good", "medium", "poor"}
     vehicle : {"high-speed trainset", "electric locomotive", "22.5 t freight wagon", "tram"}
     sleeper_share : float, optional
-        s, the share of the sleeper mass per rail seat (half a sleeper) that moves with
-        the rail, 0–1 (default 1: the whole half sleeper; ballast mass is not counted). [-]
+        The sleeper share: the part of the sleeper mass per rail seat (half a sleeper)
+        that moves with the rail, 0–1 (default 1: the whole half sleeper; ballast mass is
+        not counted). Written out, with no letter: s is the wheel's position in
+        ``railnb.interaction`` (``docs/glossary.md``). [-]
 
     Returns
     -------
@@ -456,9 +458,9 @@ def build_case(rail="60E1", sleeper="concrete mono-block", pad="medium", ballast
     Notes
     -----
     m₀ is the track mass per metre that moves with the wheel in Eq. (8). railnb takes
-    the rail plus s times the half sleeper under each rail seat, spread over the spacing.
-    For the case study the paper's m_TRACK = 0.426 t implies m₀ ≈ 252 kg/m; 60E1 with
-    B70 sleepers and s = 1 gives 60.21 + 140/0.6 = 293.5 kg/m.
+    the rail plus the sleeper share of the half sleeper under each rail seat, spread over
+    the spacing. For the case study the paper's m_TRACK = 0.426 t implies m₀ ≈ 252 kg/m;
+    60E1 with B70 sleepers and a sleeper share of 1 gives 60.21 + 140/0.6 = 293.5 kg/m.
 
     Examples
     --------
