@@ -24,7 +24,9 @@ Beyond the paper:
 * :mod:`railnb.design` — critical speed, worst wavelength, total wheel load.
 * :mod:`railnb.limits` — limits of the standards as one table (FRA 49 CFR 213.63/.331,
   EN 13848-5, EN 14363, Bane NOR), each with its source and status, and the dip in
-  their quantities: chord mid-ordinates, D1/D2 mean-to-peak values, allowable sagittas.
+  their quantities: chord mid-ordinates, D1/D2 mean-to-peak values, allowable sagittas;
+  the allowable sagitta of a wheel-force limit and ``assess``, the verdict on one defect.
+* :mod:`railnb.report` — the calculation note of a verdict, one printable HTML page.
 * :mod:`railnb.irregularity` — random rail surfaces and the statistics of the load.
 * :mod:`railnb.methods` — Eisenmann's factor and Jenkins' P1/P2, for comparison.
 * :mod:`railnb.winkler` — a load moving on an infinite rail on a viscoelastic Winkler
@@ -53,6 +55,7 @@ __all__ = [
     "model_comparison",
     "motion",
     "presets",
+    "report",
     "shock_spectrum",
     "track",
     "units",

@@ -1491,6 +1491,8 @@ _LIFT_SOURCE = ("railnb's one-spring model (the paper's Eq. 5/7 with the wheel�
                 "railnb.design.contact_loss_sagitta")
 _SPEED_MAX_KMH = 300.0
 _CURVE_KEYS = ("cant_deficiency", "h_cg", "gauge")
+_CURVE_NAMES = {"cant_deficiency": "cant deficiency", "h_cg": "height of the centre of gravity",
+                "gauge": "distance of the contact points"}
 
 #: The names of the criteria of :func:`assess` that do not come from a geometry table, in order.
 WHEEL_FORCE = "EN 14363 wheel–rail contact force"
@@ -1613,6 +1615,15 @@ def _semi_static(Q, curve):
     return semi, values
 
 
+@lru_cache(maxsize=256)
+def _point_spectrum(n, zeta, mass_ratio):
+    """max and min of P/F₀ and max of F/F₀ over the passage at one (n, ζ, m_NSM/M), kept: a
+    dashboard assesses the same point again when only the sagitta or a limit moves."""
+    contact = shock_spectrum.force_spectrum(n, zeta, mass_ratio)
+    into_track = shock_spectrum.force_spectrum(n, zeta, mass_ratio, "track")
+    return float(contact.overall_max), float(contact.overall_min), float(into_track.overall_max)
+
+
 def assess(wavelength, sagitta, speed, case=presets.CASE_STUDY, vehicle=None, *, track_class=None,
            insulated_joint=False, curve=None, damping_ratio=0.0, order=4):
     """Is this defect acceptable? Every criterion for one dip at one line speed, with margins and sources.
@@ -1715,12 +1726,11 @@ def assess(wavelength, sagitta, speed, case=presets.CASE_STUDY, vehicle=None, *,
     period = float(track.natural_period(h, m_nsm, m_track))
     n = float(_frequency_ratio(lam, V, period))
     scale = h * m_nsm / moving
-    contact = shock_spectrum.force_spectrum(n, zeta, m_nsm / moving)
-    into_track = shock_spectrum.force_spectrum(n, zeta, m_nsm / moving, "track")
-    p_max, p_min = alpha * scale * contact.overall_max, alpha * scale * contact.overall_min
+    top, low, track_top = _point_spectrum(n, zeta, m_nsm / moving)
+    p_max, p_min = alpha * scale * top, alpha * scale * low
     wheel = wheel_force_limit(V, Q)
     # allowable_sagitta(lam, V, Q, h, m_nsm, m_track, wheel, semi, zeta), from the spectrum at hand
-    per, unloading = scale * contact.overall_max, -scale * contact.overall_min
+    per, unloading = scale * top, -scale * low
     parts = _allowable(np.asarray(per), np.asarray(unloading), wheel.value - (Q + semi), Q + semi)
     allowed = AllowableSagitta(*(float(v) for v in parts[:3]), parts[3].item(), float(per), "contact")
 
@@ -1761,8 +1771,8 @@ def assess(wavelength, sagitta, speed, case=presets.CASE_STUDY, vehicle=None, *,
         Input("dynamic stiffness of the track", "h_TRACK", h, "N/m", sources.get("h_track", "")),
         Input("participating track mass", "m_TRACK", m_track, "kg", sources.get("m_track", "")),
         Input("damping ratio", "ζ", zeta, "-", "given"),
-        *[Input(key.replace("_", " "), {"cant_deficiency": "I", "h_cg": "h_CG", "gauge": "e"}[key], value, "m",
-                "given") for key, value in curve_values.items()],
+        *[Input(_CURVE_NAMES[key], symbol, curve_values[key], "m", "given")
+          for key, symbol in zip(_CURVE_KEYS, ("I", "h_CG", "e")) if curve_values],
         Input("semi-static load", "Q_I", semi, "N",
               "derived: Q_I = (2 I h_CG / e²) Q (railnb.loads.semi_static_load)" if curve_values
               else "straight track: 0"),
@@ -1772,7 +1782,7 @@ def assess(wavelength, sagitta, speed, case=presets.CASE_STUDY, vehicle=None, *,
         Input("largest contact force increment", "P_max", p_max, "N",
               "derived: α (F₀/α) max P/F₀ over the whole passage (railnb.shock_spectrum.force_spectrum)"),
         Input("smallest contact force increment", "P_min", p_min, "N", "derived: α (F₀/α) min P/F₀"),
-        Input("largest increment of the force into the track", "F_max", alpha * scale * into_track.overall_max, "N",
+        Input("largest increment of the force into the track", "F_max", alpha * scale * track_top, "N",
               "derived: α (F₀/α) max F/F₀ (force='track'); for the load on sleepers and ballast, not a wheel limit"),
     ]
     if track_class is not None:

@@ -31,13 +31,15 @@ def _paper_dashboards():
 
 def _every_dashboard():
     """Every dashboard of the notebooks, as (name, maker); the design map on a small grid."""
+    from railnb.dashboards.acceptability import AcceptabilityDashboard
     from railnb.dashboards.design_map import DesignMapDashboard
     from railnb.dashboards.passage import PassageDashboard
     from railnb.dashboards.random_track import RandomTrackDashboard
 
     makers = [(cls.__name__, cls) for cls in _paper_dashboards()]
     makers += [("DesignMapDashboard", lambda: DesignMapDashboard(cells=120)),
-               ("PassageDashboard", PassageDashboard), ("RandomTrackDashboard", RandomTrackDashboard)]
+               ("PassageDashboard", PassageDashboard), ("RandomTrackDashboard", RandomTrackDashboard),
+               ("AcceptabilityDashboard", AcceptabilityDashboard)]
     return makers
 
 
@@ -55,7 +57,7 @@ def dashboard(request):
 
 @pytest.fixture(params=EVERY_DASHBOARD)
 def any_dashboard(request):
-    """Each dashboard of notebooks 01–08, freshly built."""
+    """Each dashboard of notebooks 01–08 and 10, freshly built."""
     d = dict(_every_dashboard())[request.param]()
     yield d
     plt.close(d.fig)

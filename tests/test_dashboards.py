@@ -246,10 +246,11 @@ def _moves_show_full_draws(dashboard):
             values = [o for o in options if o != start][:2] + [start]
         for value in values:
             before = dashboard._limits()
+            moved = value != control.value  # a control set to its own value sends no event: no redraw
             dashboard.set(**{name: value})
             changed = sum(old != new for old, new in zip(before, dashboard._limits()))
             kind = "blit" if not changed else "full" if changed == len(before) else "axes"
-            expected[kind] += 1
+            expected[kind] += moved
             shown = np.asarray(canvas.buffer_rgba()).copy()
             dashboard._legend_cache.clear()
             dashboard.text_cache.enabled = False

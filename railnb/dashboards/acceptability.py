@@ -1,0 +1,283 @@
+"""Is this defect acceptable? The verdict of every criterion live, and the allowable-defect chart.
+
+One axes, log–log, built once: the allowable sagitta against wavelength
+(:func:`railnb.limits.allowable_sagitta_curves`) for the speeds of :data:`CHART_SPEEDS_KMH`
+(thin) and the line speed (thick), the lift-off sagitta at the line speed (dotted), the
+geometry limits converted to the same sagitta axis — EN 13848-5 D1 at the line speed, the
+chosen FRA class, Bane NOR's joint dip at an insulated joint — and the chosen defect (a
+ring, green if it passes every criterion, red if not). Beside it, the verdict table of
+:func:`railnb.limits.assess` (value, limit, margin, verdict, status, source of each
+criterion) and a read-out; both follow every control.
+
+The track and vehicle are chosen from the presets (:func:`railnb.presets.build_case`,
+drop-downs); the sliders set the line speed, the defect, the cant deficiency of a curve
+and the damping ratio. A click on the chart sets the defect's wavelength and sagitta.
+
+What a move costs: the spectrum of the chart is computed once per track state (the grid of
+frequency ratios does not depend on the line speed: a speed, load or defect move reads it
+again), the geometry limits' band filter once per process (:mod:`railnb.limits` keeps it),
+and the verdict is exact at the chosen point (one spectrum, the D1 and D2 filters of that
+wavelength).
+"""
+
+from __future__ import annotations
+
+import base64
+import html
+from functools import cached_property, lru_cache
+
+import ipywidgets as widgets
+import matplotlib
+import numpy as np
+
+from .. import design, limits, loads, presets, report, units
+from ._base import Dashboard, slider
+from ._controls import fmt
+
+__all__ = ["AcceptabilityDashboard", "CHART_SPEEDS_KMH", "CHART_WAVELENGTH", "CHART_SAGITTA_MM",
+           "SPEED_RANGE_KMH", "FRA_CHOICES"]
+
+#: The speeds of the thin curves: the upper ends of EN 13848-5's speed bands, and 40 km/h. [km/h]
+CHART_SPEEDS_KMH = (40.0, 80.0, 120.0, 160.0, 230.0, 300.0)
+#: The line speed slider's range: EN 13848-5 and Bane NOR give limits up to 300 km/h. [km/h]
+SPEED_RANGE_KMH = (20.0, 300.0)
+#: The chart's wavelengths, and the wavelength slider's range: D1 and D2 of EN 13848-1. [m]
+CHART_WAVELENGTH = (1.0, 70.0)
+#: The chart's sagitta axis, fixed (a fixed log axis blits on every move). [mm]
+CHART_SAGITTA_MM = (0.1, 1000.0)
+#: The FRA classes offered: none, or 1–9 (49 CFR 213.63, 213.331).
+FRA_CHOICES = (("none", 0), *((f"class {c}", c) for c in limits.FRA_CLASSES))
+#: Points of the geometry limits' curves (log-spaced over :data:`CHART_WAVELENGTH`).
+GEOMETRY_POINTS = 160
+
+_STYLE = {"description_width": "190px"}
+_LAYOUT = {"width": "470px"}
+
+
+def _choice(description, options, value=None):
+    """A drop-down list as wide as the sliders (options: a list, or (label, value) pairs)."""
+    kwargs = {} if value is None else {"value": value}
+    return widgets.Dropdown(options=list(options), description=description, style=dict(_STYLE),
+                            layout=dict(_LAYOUT), **kwargs)
+
+
+@lru_cache(maxsize=64)
+def _case(choices):
+    return presets.build_case(**dict(choices))
+
+
+class AcceptabilityDashboard(Dashboard):
+    """The allowable-defect chart and the verdict on the chosen defect, for a track and vehicle of presets."""
+
+    title = "Is this defect acceptable? — the allowable sagitta and every criterion"
+    figsize = (9.8, 5.2)
+    export_name = "acceptability"
+
+    def __init__(self, rail="60E1", sleeper="concrete mono-block", pad="medium", ballast="good", subgrade="good",
+                 vehicle="high-speed trainset", speed_kmh=300.0, wavelength=10.0, sagitta_mm=10.0, track_class=9):
+        names = presets.preset_names()
+        self.controls = {
+            "speed": slider("line speed V [km/h]", speed_kmh, *SPEED_RANGE_KMH, 1.0, ".0f"),
+            "wavelength": slider("defect wavelength λ [m]", wavelength, *CHART_WAVELENGTH, 0.05, ".2f"),
+            "sagitta": slider("defect sagitta α [mm]", sagitta_mm, 0.1, 50.0, 0.1, ".1f"),
+            "cant_deficiency": slider("cant deficiency I [mm]", 0.0, 0.0, 150.0, 1.0, ".0f"),
+            "damping_ratio": slider("damping ratio ζ [-]", 0.0, 0.0, 0.3, 0.01, ".2f"),
+            "vehicle": _choice("vehicle", names["vehicle"], vehicle),
+            "rail": _choice("rail", names["rail"], rail),
+            "sleeper": _choice("sleepers", names["sleeper"], sleeper),
+            "pad": _choice("rail pads", names["pad"], pad),
+            "ballast": _choice("ballast", names["ballast"], ballast),
+            "subgrade": _choice("subgrade", names["subgrade"], subgrade),
+            "track_class": _choice("FRA track class", FRA_CHOICES, track_class),
+            "insulated_joint": _choice("dip at an insulated joint", (("no", False), ("yes: Bane NOR applies", True)),
+                                       False),
+        }
+        self.verdicts = widgets.HTML()
+        self.note_button = widgets.Button(description="calculation note (HTML)", layout={"width": "auto"},
+                                          tooltip="one printable page: inputs, equations, limits, results")
+        self.note_link = widgets.HTML()
+        self.note_button.on_click(self._on_note)
+        self.geometry_wavelength = np.geomspace(*CHART_WAVELENGTH, GEOMETRY_POINTS)
+        super().__init__()
+        self.fig.canvas.mpl_connect("button_press_event", self.on_click)
+
+    # -- figure -------------------------------------------------------------------------
+    def build(self):
+        ax = self.ax = self.fig.add_subplot()
+        ax.set_xscale("log")
+        ax.set_yscale("log")
+        colours = _speed_colours(len(CHART_SPEEDS_KMH))
+        self.speed_lines = [ax.plot([], [], lw=1.1, color=c, label=f"allowable, V = {v:.0f} km/h")[0]
+                            for v, c in zip(CHART_SPEEDS_KMH, colours)]
+        (self.line_speed,) = ax.plot([], [], color="k", lw=2.6, label="allowable at the line speed (EN 14363 "
+                                     "contact force, lift-off; secondary)")
+        (self.lift_line,) = ax.plot([], [], ":", color="k", lw=1.4, label="wheel lifts off, line speed (model)")
+        (self.en_line,) = ax.plot([], [], "--", color="C3", lw=1.8,
+                                  label="EN 13848-5 D1 IAL, line speed (secondary: check against the standard)")
+        (self.fra_line,) = ax.plot([], [], "-.", color="C0", lw=1.8, label="FRA class chosen, 49 CFR 213 (verified)")
+        (self.bane_line,) = ax.plot([], [], ls=(0, (1, 1.5)), color="C4", lw=2.0,
+                                    label="Bane NOR joint dip, 1 m base, at insulated joints (verified)")
+        (self.marker,) = ax.plot([], [], "o", ms=11, mfc="none", mec="C2", mew=2.6, label="the chosen defect")
+        ax.set_xlim(*CHART_WAVELENGTH)
+        ax.set_ylim(*CHART_SAGITTA_MM)
+        ax.set_xlabel("wavelength λ [m]")
+        ax.set_ylabel("sagitta α [mm]")
+        ax.grid(True, which="major", color="0.88", lw=0.8)
+        ax.grid(True, which="minor", color="0.95", lw=0.5)
+        # A figure legend, beside the axes: not part of the axes' extent (what a redraw repaints)
+        self.fig.legend(handles=ax.get_lines(), loc="upper left", bbox_to_anchor=(0.6, 0.96), fontsize="x-small",
+                        borderaxespad=0.0)
+
+    def layout(self):
+        self.fig.subplots_adjust(left=0.08, right=0.58, bottom=0.11, top=0.96)
+
+    def animated_artists(self):
+        return [*self.speed_lines, self.line_speed, self.lift_line, self.en_line, self.fra_line, self.bane_line,
+                self.marker]
+
+    # -- state ----------------------------------------------------------------------------
+    def case(self):
+        """The :class:`railnb.presets.Case` of the drop-downs."""
+        v = self.values()
+        return _case(tuple((kind, v[kind]) for kind in ("rail", "sleeper", "pad", "ballast", "subgrade", "vehicle")))
+
+    def curve(self):
+        """The curve of the cant deficiency slider, with the illustrative h_CG and e; None on straight track."""
+        cant = units.mm_to_m(self.values()["cant_deficiency"])
+        return None if cant == 0.0 else {**design.ILLUSTRATIVE_CURVE, "cant_deficiency": cant}
+
+    def semi_static_load(self, case):
+        curve = self.curve()
+        return 0.0 if curve is None else float(loads.semi_static_load(case.Q, **curve))
+
+    def curves(self, case=None):
+        """The allowable-sagitta curves: :data:`CHART_SPEEDS_KMH` and the line speed, last."""
+        case = case or self.case()
+        v = self.values()
+        speeds = units.kmh_to_ms(np.array([*CHART_SPEEDS_KMH, v["speed"]]))
+        return limits.allowable_sagitta_curves(
+            speeds, case.Q, case.h_track, case.m_nsm, case.m_track, limits.wheel_force_limit(speeds, case.Q),
+            self.semi_static_load(case), v["damping_ratio"], "contact", CHART_WAVELENGTH,
+            tuple(units.kmh_to_ms(np.array(SPEED_RANGE_KMH))))
+
+    def geometry(self):
+        """The geometry limits on the sagitta axis at :attr:`geometry_wavelength`, {"en13848_d1", "fra",
+        "bane_nor": LimitValue, or None where not chosen}."""
+        v = self.values()
+        V = units.kmh_to_ms(v["speed"])
+        lam = self.geometry_wavelength
+        fra = v["track_class"]
+        return {
+            "en13848_d1": limits.en13848_allowable_sagitta(lam, V),
+            "fra": limits.fra_allowable_sagitta(lam, fra) if fra else None,
+            "bane_nor": limits.bane_nor_allowable_sagitta(lam, V) if v["insulated_joint"] else None,
+        }
+
+    def assess(self, case=None):
+        """The verdict on the chosen defect: :func:`railnb.limits.assess`."""
+        case = case or self.case()
+        v = self.values()
+        return limits.assess(v["wavelength"], units.mm_to_m(v["sagitta"]), units.kmh_to_ms(v["speed"]), case,
+                             track_class=v["track_class"] or None, insulated_joint=v["insulated_joint"],
+                             curve=self.curve(), damping_ratio=v["damping_ratio"])
+
+    def update(self):
+        v = self.values()
+        case = self.case()
+        # The chart depends on everything but the defect: a move of λ or α only moves the ring.
+        chart = tuple(value for name, value in v.items() if name not in ("wavelength", "sagitta"))
+        if chart != getattr(self, "_chart", None):
+            self._chart = chart
+            self._draw_chart(case)
+
+        self.assessment = a = self.assess(case)
+        colour = "C2" if a.acceptable else "C3"
+        self.marker.set_data([v["wavelength"]], [v["sagitta"]])
+        self.marker.set_markeredgecolor(colour)
+        self.verdicts.value = self._verdict_html(a)
+        allowed = a.allowable
+        if a.criterion(limits.LIFT_OFF).passes:
+            self.warn("")
+        else:
+            self.warn(f"The wheel lifts off the rail from a sagitta of {units.m_to_mm(allowed.lift_off):.3g} mm on "
+                      f"(this dip: {v['sagitta']:.3g} mm): the linear model cannot follow it in the air; the "
+                      "contact force shown beyond that is no prediction.")
+        self.show_readout([
+            ("track", ", ".join(f"{name}" for _, name in case.choices[:-1])),
+            ("vehicle: Q, m_NSM", f"{units.n_to_kn(case.Q):.4g} kN, {units.kg_to_tonne(case.m_nsm):.3g} t"),
+            ("h_TRACK, m_TRACK", f"{units.n_per_m_to_kn_per_mm(case.h_track):.4g} kN/mm, "
+                                 f"{units.kg_to_tonne(case.m_track):.3g} t"),
+            ("T_n; n = λ/(V T_n)", f"{a.value('natural period') * 1e3:.4g} ms; {a.value('frequency ratio'):.4g}"),
+            ("semi-static load Q_I", fmt(units.n_to_kn(a.value("semi-static load")), "kN")),
+            ("allowable sagitta here", fmt(units.m_to_mm(allowed.sagitta), "mm") + f" ({allowed.governed_by})"),
+            ("wheel lifts off from", fmt(units.m_to_mm(allowed.lift_off), "mm")),
+        ])
+
+    def _draw_chart(self, case):
+        k = self.curves(case)
+        for line, row in zip([*self.speed_lines, self.line_speed], range(k.sagitta.shape[0])):
+            ok = np.isfinite(k.sagitta[row])
+            line.set_data(k.wavelength[row, ok], units.m_to_mm(k.sagitta[row, ok]))
+        ok = np.isfinite(k.lift_off[-1])
+        self.lift_line.set_data(k.wavelength[-1, ok], units.m_to_mm(k.lift_off[-1, ok]))
+        lam = self.geometry_wavelength
+        for line, limit in zip((self.en_line, self.fra_line, self.bane_line), self.geometry().values()):
+            if limit is None:
+                line.set_data([], [])
+            else:
+                line.set_data(lam, units.m_to_mm(np.asarray(limit.value)))
+
+    def _verdict_html(self, a):
+        head = ("<b style='color:#0a6b0a'>acceptable: every criterion passes</b>" if a.acceptable else
+                "<b style='color:#b00000'>not acceptable: fails " + html.escape("; ".join(a.failing)) + "</b>")
+        notes = "".join(f"<li>{html.escape(note)}</li>" for note in a.notes)
+        return (f"<div style='font-size:90%'>{head}{report.verdict_table_html(a)}"
+                f"<ul style='margin:0.3em 0;color:#444'>{notes}</ul></div>")
+
+    # -- interaction ----------------------------------------------------------------------
+    def on_click(self, event):
+        """A click on the chart (left button, no zoom or pan active) sets the defect's λ and α."""
+        mode = getattr(getattr(event.canvas, "toolbar", None), "mode", "")
+        if event.inaxes is not self.ax or event.xdata is None or event.ydata is None or mode or event.button != 1:
+            return
+        for name, value in (("wavelength", event.xdata), ("sagitta", event.ydata)):
+            control = self.controls[name]
+            steps = round((min(max(value, control.min), control.max) - control.min) / control.step)
+            self.set(**{name: min(control.min + steps * control.step, control.max)})
+
+    def calculation_note(self, path=None):
+        """The calculation note of the chosen defect, with the chart: :func:`railnb.report.calculation_note`."""
+        return report.calculation_note(self.assessment, path, figure=self.fig)
+
+    def _on_note(self, _button):
+        page = self.calculation_note().encode("utf-8")
+        data = base64.b64encode(page).decode("ascii")
+        name = "calculation_note.html"
+        self.note_link.value = (f"<a download='{name}' href='data:text/html;charset=utf-8;base64,{data}'>"
+                                f"download {name} ({len(page) / 1e3:.0f} kB)</a>")
+
+    @cached_property
+    def widget(self):
+        body = super().widget
+        return widgets.VBox([body, self.verdicts, widgets.HBox([self.note_button, self.note_link])])
+
+    def export_table(self):
+        k = self.curves()
+        table = {}
+        for row, speed in enumerate(units.ms_to_kmh(k.speed)):
+            ok = np.isfinite(k.sagitta[row])
+            tag = "line_speed" if row == len(CHART_SPEEDS_KMH) else f"{speed:.0f}kmh"
+            table[f"wavelength_{tag}"] = ("m", k.wavelength[row, ok])
+            table[f"allowable_sagitta_{tag}"] = ("m", k.sagitta[row, ok])
+            table[f"force_limited_sagitta_{tag}"] = ("m", k.force_limited[row, ok])
+            table[f"lift_off_sagitta_{tag}"] = ("m", k.lift_off[row, ok])
+        table["geometry_wavelength"] = ("m", self.geometry_wavelength)
+        for name, limit in self.geometry().items():
+            if limit is not None:
+                table[f"{name}_allowable_sagitta"] = ("m", np.asarray(limit.value, dtype=float))
+        return table
+
+
+def _speed_colours(count):
+    """``count`` colours from the viridis map, slow speeds light, fast dark."""
+    return matplotlib.colormaps["viridis"](np.linspace(0.85, 0.1, count))

@@ -1,0 +1,237 @@
+"""A calculation note: one printable HTML page for the verdict on one defect.
+
+:func:`calculation_note` turns an :class:`railnb.limits.Assessment` (what
+:func:`railnb.limits.assess` returns) into a self-contained HTML page: the inputs with
+their sources, the equations used, every criterion's value, limit, margin and verdict
+with the status and source of its limit, the notes, optionally the chart, and the
+versions of railnb, numpy and scipy that computed it. No script, no external file: it
+prints as it shows (A4, one column), and a browser saves it as PDF if one is needed.
+
+:func:`verdict_table_html` is the criteria table alone, in engineering units, the one the
+acceptability dashboard updates live. A secondary value is never shown without its label
+(:func:`railnb.limits.status_label`).
+"""
+
+from __future__ import annotations
+
+import base64
+import datetime as _dt
+import html
+import io
+from pathlib import Path
+
+import numpy as np
+import scipy
+
+from . import __version__, limits, units
+
+__all__ = ["verdict_table_html", "calculation_note", "EQUATIONS"]
+
+#: The equations a verdict uses, as (what, formula, where it comes from).
+EQUATIONS = (
+    ("frequency ratio and natural period", "n = λ/(V T_n),  T_n = 2π √((m_NSM + m_TRACK)/h_TRACK)",
+     "the paper, Section 4 (railnb.track.natural_period)"),
+    ("force scale", "F₀ = α m_NSM ω_n² = α h_TRACK m_NSM/M,  M = m_NSM + m_TRACK",
+     "railnb.defect (the paper's Eq. 10 in forces)"),
+    ("wheel–rail contact force", "P/F₀ = (m_NSM/M)(y + ζ y′/(π n)) − (m_TRACK/M) c(μ)/(2 n²),  c = cos 2πμ on the "
+     "dip, 0 after it", "railnb.defect.contact_force; y the damped passage, on the dip and after it"),
+    ("extremes over the whole passage", "P_max = F₀ max_μ≥0 P/F₀,  P_min = F₀ min_μ≥0 P/F₀",
+     "railnb.shock_spectrum.force_spectrum (overall_max, overall_min)"),
+    ("semi-static load in a curve", "Q_I = (2 I h_CG/e²) Q", "the paper, Section 2 (railnb.loads.semi_static_load)"),
+    ("wheel-force criterion", "Q + Q_I + P_max ≤ Q_max,lim = min(90 kN + Q, Q_cap(V))",
+     "EN 14363 / UIC 518 (secondary; railnb.limits.wheel_force_limit)"),
+    ("lift-off criterion", "Q + Q_I + P_min ≥ 0", "railnb's model: the wheel keeps contact"),
+    ("allowable sagitta", "α_allow = min(α_F, α_lift),  α_F = (Q_max,lim − Q − Q_I)/(m_NSM ω_n² max P/F₀),  "
+     "α_lift = (Q + Q_I)/(m_NSM ω_n² |min P/F₀|)", "railnb.limits.allowable_sagitta"),
+    ("longitudinal level in band D1", "D1 = max_x |η_f(x)|,  η_f the dip through a zero-phase Butterworth "
+     "band-pass 3–25 m (order 4 per edge)", "EN 13848-1/-5 (secondary; railnb.limits.band_mean_to_peak)"),
+    ("chord mid-ordinate", "max_x |m| = α (λ ≤ L_c),  (α/2)(1 − cos πL_c/λ) (λ > L_c)",
+     "49 CFR 213.63/213.331, Bane NOR 1 m base (railnb.limits.chord_midordinate)"),
+)
+
+_CSS = """
+body { font-family: "DejaVu Sans", Arial, sans-serif; font-size: 10.5pt; margin: 1.5em auto; max-width: 60em;
+       color: #111; }
+h1 { font-size: 16pt; margin-bottom: 0.2em; } h2 { font-size: 12.5pt; margin-top: 1.4em; }
+table { border-collapse: collapse; width: 100%; margin: 0.4em 0; }
+th, td { border: 1px solid #bbb; padding: 0.25em 0.45em; text-align: left; vertical-align: top; }
+th { background: #eee; } td.num { text-align: right; white-space: nowrap; }
+.pass { color: #0a6b0a; font-weight: bold; } .fail { color: #b00000; font-weight: bold; }
+.label { font-size: 9pt; color: #6a4a00; } .small { font-size: 9pt; color: #444; }
+.verdict { font-size: 13pt; font-weight: bold; padding: 0.4em 0.6em; border: 2px solid; display: inline-block; }
+img { max-width: 100%; }
+@page { size: A4; margin: 15mm; }
+@media print { body { margin: 0; max-width: none; } h2 { break-after: avoid; } tr { break-inside: avoid; } }
+"""
+
+
+#: Inputs shown in metres, not millimetres (lengths along or across the track, heights).
+_IN_METRES = ("wavelength", "height of the centre of gravity", "distance of the contact points")
+
+
+def _number(value, unit, metres=False):
+    """A value in engineering units: N → kN, m → mm (unless ``metres``), m/s → km/h, s → ms
+    (4 significant digits)."""
+    if isinstance(value, str):
+        return html.escape(value), ""
+    if isinstance(value, (bool, np.bool_)):
+        return str(bool(value)), ""
+    v = float(value)
+    if unit == "-":
+        unit = ""
+    if unit == "N":
+        v, unit = units.n_to_kn(v), "kN"
+    elif unit == "m" and not metres:
+        v, unit = units.m_to_mm(v), "mm"
+    elif unit == "N/m":
+        v, unit = units.n_per_m_to_kn_per_mm(v), "kN/mm"
+    elif unit == "m/s":
+        v, unit = units.ms_to_kmh(v), "km/h"
+    elif unit == "s":
+        v, unit = 1e3 * v, "ms"
+    if not np.isfinite(v):
+        return "∞" if v > 0 else "—", unit
+    return f"{v:.4g}", unit
+
+
+_TD = "border:1px solid #bbb;padding:2px 6px;vertical-align:top;text-align:left"
+_NUM = _TD.replace("text-align:left", "text-align:right;white-space:nowrap")
+_TH = _TD + ";background:#eee"
+_SMALL = "font-size:85%;color:#444"
+_LABEL = "font-size:85%;color:#6a4a00"
+_VERDICT = {"pass": "color:#0a6b0a;font-weight:bold", "fail": "color:#b00000;font-weight:bold"}
+
+
+def _cell(value, unit, name=""):
+    text, shown = _number(value, unit, metres=name in _IN_METRES)
+    return f"<td style='{_NUM}'>{text}\u2009{html.escape(shown)}</td>" if shown else f"<td style='{_NUM}'>{text}</td>"
+
+
+def verdict_table_html(assessment) -> str:
+    """The criteria of an assessment as an HTML table, in kN and mm, with verdict and status label.
+
+    Parameters
+    ----------
+    assessment : railnb.limits.Assessment
+        What :func:`railnb.limits.assess` returned.
+
+    Returns
+    -------
+    str
+        A ``<table>`` with inline styles (it shows the same in a notebook's widget and in
+        the calculation note): criterion, value, limit, margin (limit − value, in the
+        limit's quantity), verdict, status (its label: "secondary: check against the
+        standard"), source.
+
+    Examples
+    --------
+    >>> from railnb import limits
+    >>> page = verdict_table_html(limits.assess(10.0, 0.010, 300 / 3.6))
+    >>> page.count("<tr>"), "check against the standard" in page
+    (5, True)
+    """
+    rows = []
+    for row in assessment.table():
+        verdict = row["verdict"]
+        rows.append(
+            "<tr>"
+            f"<td style='{_TD}'>{html.escape(row['criterion'])}<br>"
+            f"<span style='{_SMALL}'>{html.escape(row['quantity'])}</span></td>"
+            + _cell(row["value"], row["unit"]) + _cell(row["limit"], row["unit"]) + _cell(row["margin"], row["unit"])
+            + f"<td style='{_TD};{_VERDICT[verdict]}'>{verdict}</td>"
+            f"<td style='{_TD}'><span style='{_LABEL}'>{html.escape(row['label'])}</span></td>"
+            f"<td style='{_TD};{_SMALL}'>{html.escape(row['source'])}<br><i>{html.escape(row['applies_to'])}</i></td>"
+            "</tr>"
+        )
+    head = "".join(f"<th style='{_TH}'>{h}</th>" for h in
+                   ("criterion", "value", "limit", "margin", "verdict", "status", "source, applies to"))
+    return (f"<table class='railnb-verdicts' style='border-collapse:collapse'><tr>{head}</tr>"
+            f"{''.join(rows)}</table>")
+
+
+def _figure_png(figure) -> str:
+    buffer = io.BytesIO()
+    figure.savefig(buffer, format="png", dpi=110, bbox_inches="tight")
+    return base64.b64encode(buffer.getvalue()).decode("ascii")
+
+
+def calculation_note(assessment, path=None, *, figure=None, title="Is this defect acceptable?") -> str:
+    """One printable HTML page: inputs, equations, each limit's source and status, results, railnb's version.
+
+    Parameters
+    ----------
+    assessment : railnb.limits.Assessment
+        What :func:`railnb.limits.assess` returned.
+    path : str or path-like, optional
+        Also write the page there (UTF-8; parent folders are created). [-]
+    figure : matplotlib.figure.Figure, optional
+        A chart to embed (as a PNG inside the page), e.g. the acceptability dashboard's.
+    title : str, optional
+        The page's heading.
+
+    Returns
+    -------
+    str
+        The HTML page, self-contained (no script, no external file).
+
+    Examples
+    --------
+    >>> from railnb import limits
+    >>> page = calculation_note(limits.assess(10.0, 0.010, 300 / 3.6, track_class=9))
+    >>> "railnb 0.1.0" in page, "49 CFR 213.331" in page, "secondary: check against the standard" in page
+    (True, True, True)
+    """
+    if not isinstance(assessment, limits.Assessment):
+        raise ValueError("assessment must be what railnb.limits.assess returns (an Assessment); "
+                         f"got {type(assessment).__name__}")
+    esc = html.escape
+    verdict = ("<span class='verdict pass'>acceptable: every criterion passes</span>" if assessment.acceptable
+               else "<span class='verdict fail'>not acceptable: fails "
+               + esc("; ".join(assessment.failing)) + "</span>")
+    inputs = "".join(
+        f"<tr><td>{esc(i.name)}</td><td>{esc(i.symbol)}</td>{_cell(i.value, i.unit, i.name)}"
+        f"<td class='small'>{esc(str(i.source))}</td></tr>" for i in assessment.inputs)
+    equations = "".join(f"<tr><td>{esc(what)}</td><td>{esc(formula)}</td><td class='small'>{esc(where)}</td></tr>"
+                        for what, formula, where in EQUATIONS)
+    seen = {}
+    for c in assessment.criteria:
+        seen.setdefault((c.source, c.status), c.name)
+    sources = "".join(f"<tr><td>{esc(name)}</td><td class='label'>{esc(limits.status_label(status))}</td>"
+                      f"<td class='small'>{esc(source)}</td></tr>" for (source, status), name in seen.items())
+    notes = "".join(f"<li>{esc(note)}</li>" for note in assessment.notes)
+    allowed = assessment.allowable
+    picture = (f"<h2>Chart</h2><img alt='allowable sagitta against wavelength' "
+               f"src='data:image/png;base64,{_figure_png(figure)}'>" if figure is not None else "")
+    now = _dt.datetime.now().astimezone().strftime("%Y-%m-%d %H:%M %Z")
+    page = f"""<!DOCTYPE html>
+<html lang="en"><head><meta charset="utf-8"><title>{esc(title)} — railnb calculation note</title>
+<style>{_CSS}</style></head><body>
+<h1>{esc(title)}</h1>
+<p class="small">Calculation note of railnb {esc(__version__)} — the dynamic load of a wheel on an isolated cosine dip
+(the paper "Railway Vehicle Modelling on an Isolated Track Defect of a Cosine Form" and beyond it). {esc(now)}.</p>
+<p>{verdict}</p>
+<p>Allowable sagitta at this wavelength and speed: <b>{_number(allowed.sagitta, 'm')[0]} mm</b>, governed by
+<b>{esc(allowed.governed_by)}</b> (contact force reaches the limit at {_number(allowed.force_limited, 'm')[0]} mm;
+the wheel lifts off at {_number(allowed.lift_off, 'm')[0]} mm).</p>
+<h2>Results</h2>
+{verdict_table_html(assessment)}
+<h2>Inputs</h2>
+<table><tr><th>input</th><th>symbol</th><th>value</th><th>source</th></tr>{inputs}</table>
+<h2>Equations used</h2>
+<table><tr><th>what</th><th>equation</th><th>from</th></tr>{equations}</table>
+<h2>Limits: source and status</h2>
+<p class="small">Verified: read in a public copy of the rule. Secondary: as reproduced in secondary sources, not
+read in the standard itself — check against the standard. Model: a bound of railnb's model, not a standard.</p>
+<table><tr><th>criterion</th><th>status</th><th>source</th></tr>{sources}</table>
+<h2>Notes</h2>
+<ul>{notes}</ul>
+{picture}
+<p class="small">Computed by railnb {esc(__version__)} with numpy {esc(np.__version__)} and scipy
+{esc(scipy.__version__)}. SI inside; shown in kN, mm, km/h. Symbols as in railnb's docs/glossary.md.</p>
+</body></html>
+"""
+    if path is not None:
+        path = Path(path)
+        path.parent.mkdir(parents=True, exist_ok=True)
+        path.write_text(page, encoding="utf-8")
+    return page

@@ -1,0 +1,238 @@
+"""The acceptability dashboard, headless: the chart's lines and the verdict table are the physics."""
+
+import base64
+import re
+from types import SimpleNamespace
+
+import matplotlib.pyplot as plt
+import numpy as np
+import pytest
+
+from railnb import design, export, limits, loads, presets, units
+from railnb.dashboards.acceptability import (
+    CHART_SPEEDS_KMH,
+    CHART_WAVELENGTH,
+    SPEED_RANGE_KMH,
+    AcceptabilityDashboard,
+)
+
+KMH = 1 / 3.6
+
+
+@pytest.fixture(scope="module")
+def dash():
+    d = AcceptabilityDashboard()
+    yield d
+    plt.close(d.fig)
+
+
+SETTINGS = [
+    {},
+    {"speed": 120.0, "wavelength": 4.0, "sagitta": 3.0, "vehicle": "22.5 t freight wagon", "ballast": "fouled",
+     "cant_deficiency": 100.0, "track_class": 4},
+    {"speed": 80.0, "wavelength": 1.5, "sagitta": 12.0, "vehicle": "tram", "pad": "soft", "subgrade": "poor",
+     "damping_ratio": 0.1, "insulated_joint": True, "track_class": 0},
+]
+
+
+def the_case(v):
+    return presets.build_case(**{k: v[k] for k in ("rail", "sleeper", "pad", "ballast", "subgrade", "vehicle")})
+
+
+def restore(dash):
+    dash.set(speed=300.0, wavelength=10.0, sagitta=10.0, cant_deficiency=0.0, damping_ratio=0.0,
+             vehicle="high-speed trainset", rail="60E1", sleeper="concrete mono-block", pad="medium",
+             ballast="good", subgrade="good", track_class=9, insulated_joint=False)
+
+
+@pytest.mark.parametrize("values", SETTINGS)
+def test_chart_lines_are_the_allowable_sagitta_and_the_geometry_limits(dash, values):
+    dash.set(**values)
+    v = dash.values()
+    case = the_case(v)
+    curve = None if not v["cant_deficiency"] else {**design.ILLUSTRATIVE_CURVE,
+                                                   "cant_deficiency": v["cant_deficiency"] * 1e-3}
+    semi = 0.0 if curve is None else float(loads.semi_static_load(case.Q, **curve))
+    speeds = [*CHART_SPEEDS_KMH, v["speed"]]
+    for line, kmh in zip([*dash.speed_lines, dash.line_speed], speeds):
+        lam, alpha_mm = (np.asarray(a) for a in line.get_data())
+        assert lam.size > 50 and lam.min() < CHART_WAVELENGTH[0] * 1.05 and lam.max() > CHART_WAVELENGTH[1] / 1.05
+        V = kmh * KMH
+        exact = limits.allowable_sagitta(lam, V, case.Q, case.h_track, case.m_nsm, case.m_track,
+                                         limits.wheel_force_limit(V, case.Q), semi, v["damping_ratio"])
+        np.testing.assert_allclose(alpha_mm, exact.sagitta * 1e3, rtol=1e-9)
+    lam, lift_mm = (np.asarray(a) for a in dash.lift_line.get_data())
+    exact = design.contact_loss_sagitta(v["speed"] * KMH, lam, case.Q, case.h_track, case.m_nsm, case.m_track,
+                                        v["damping_ratio"], semi)
+    np.testing.assert_allclose(lift_mm, exact * 1e3, rtol=1e-9)
+    grid = dash.geometry_wavelength
+    en = limits.en13848_allowable_sagitta(grid, v["speed"] * KMH).value
+    np.testing.assert_allclose(dash.en_line.get_ydata(), en * 1e3, rtol=1e-12)
+    fra = dash.fra_line.get_ydata()
+    if v["track_class"]:
+        np.testing.assert_allclose(fra, limits.fra_allowable_sagitta(grid, v["track_class"]).value * 1e3, rtol=1e-12)
+    else:
+        assert len(fra) == 0
+    bane = dash.bane_line.get_ydata()
+    if v["insulated_joint"]:
+        np.testing.assert_allclose(bane, limits.bane_nor_allowable_sagitta(grid, v["speed"] * KMH).value * 1e3,
+                                   rtol=1e-12)
+    else:
+        assert len(bane) == 0
+    assert list(dash.marker.get_data()[0]) == [v["wavelength"]] and list(dash.marker.get_data()[1]) == [v["sagitta"]]
+    restore(dash)
+
+
+@pytest.mark.parametrize("values", SETTINGS)
+def test_verdict_table_is_assess_and_follows_the_sliders(dash, values):
+    dash.set(**values)
+    v = dash.values()
+    case = the_case(v)
+    curve = None if not v["cant_deficiency"] else {**design.ILLUSTRATIVE_CURVE,
+                                                   "cant_deficiency": v["cant_deficiency"] * 1e-3}
+    a = limits.assess(v["wavelength"], v["sagitta"] * 1e-3, v["speed"] * KMH, case,
+                      track_class=v["track_class"] or None, insulated_joint=v["insulated_joint"], curve=curve,
+                      damping_ratio=v["damping_ratio"])
+    assert [c.value for c in dash.assessment.criteria] == pytest.approx([c.value for c in a.criteria], rel=1e-12)
+    html = dash.verdicts.value
+    for c in a.criteria:
+        assert c.name in html
+    assert html.count(">pass<") + html.count(">fail<") == len(a.criteria)
+    assert html.count("check against the standard") >= sum(c.status == "secondary" for c in a.criteria)
+    colour = dash.marker.get_markeredgecolor()
+    assert colour == ("C2" if a.acceptable else "C3")
+    restore(dash)
+
+
+def test_a_slider_move_turns_a_verdict(dash):
+    dash.set(wavelength=10.0, speed=300.0)
+    allowed = dash.assessment.allowable.sagitta * 1e3
+    dash.set(sagitta=round(0.9 * allowed, 1))
+    assert "acceptable: every criterion passes" in dash.verdicts.value or not dash.assessment.acceptable
+    passes = dash.assessment.criterion(limits.ALLOWABLE).passes
+    dash.set(sagitta=round(1.1 * allowed, 1))
+    assert passes and not dash.assessment.criterion(limits.ALLOWABLE).passes
+    assert "not acceptable: fails" in dash.verdicts.value
+    restore(dash)
+
+
+def test_lift_off_is_said_above_the_chart(dash):
+    dash.set(vehicle="tram", speed=80.0, wavelength=1.0)
+    lift = dash.assessment.allowable.lift_off * 1e3
+    dash.set(sagitta=round(lift + 1.0, 1))
+    assert "lifts off" in dash.message.value and f"{lift:.3g} mm" in dash.message.value
+    dash.set(sagitta=round(lift - 1.0, 1))
+    assert dash.message.value == ""
+    restore(dash)
+
+
+def test_every_control_changes_the_chart_or_the_verdict(dash):
+    def state():
+        lines = [np.asarray(line.get_ydata(), dtype=float).copy() for line in dash.ax.get_lines()]
+        return lines, dash.verdicts.value, dash.readout.value
+
+    for name, control in dash.controls.items():
+        before = state()
+        original = control.value
+        if hasattr(control, "options"):
+            new = [o for o in getattr(control, "_options_values", control.options) if o != original][0]
+        else:
+            new = control.min + 0.37 * (control.max - control.min)
+        dash.set(**{name: new})
+        after = state()
+        lines_changed = any(a.shape != b.shape or not np.allclose(a, b) for a, b in zip(before[0], after[0]))
+        assert lines_changed or before[1:] != after[1:], f"control {name!r} changes nothing"
+        dash.set(**{name: original})
+
+
+def test_a_defect_move_reads_the_chart_it_has(dash):
+    lines = [line.get_ydata() for line in dash.speed_lines]
+    before = limits._grid_increments.cache_info()
+    dash.set(wavelength=20.0, sagitta=5.0)
+    assert [line.get_ydata() for line in dash.speed_lines] == lines  # the very same arrays
+    dash.set(speed=250.0)  # another line speed: the same spectrum, read again
+    after = limits._grid_increments.cache_info()
+    assert after.misses == before.misses
+    restore(dash)
+
+
+def test_a_click_on_the_chart_sets_the_defect(dash):
+    renderer = dash.fig.canvas.get_renderer()
+    assert renderer is not None
+    event = SimpleNamespace(inaxes=dash.ax, xdata=23.456, ydata=4.321, button=1, canvas=dash.fig.canvas)
+    dash.on_click(event)
+    assert dash.values()["wavelength"] == pytest.approx(23.45) and dash.values()["sagitta"] == pytest.approx(4.3)
+    assert dash.marker.get_xdata()[0] == pytest.approx(23.45)
+    # beyond the sliders' ranges: clipped to them; other buttons, other axes, zoom mode: nothing
+    dash.on_click(SimpleNamespace(inaxes=dash.ax, xdata=500.0, ydata=1e4, button=1, canvas=dash.fig.canvas))
+    assert dash.values()["wavelength"] == CHART_WAVELENGTH[1] and dash.values()["sagitta"] == 50.0
+    for event in (SimpleNamespace(inaxes=dash.ax, xdata=3.0, ydata=2.0, button=3, canvas=dash.fig.canvas),
+                  SimpleNamespace(inaxes=None, xdata=3.0, ydata=2.0, button=1, canvas=dash.fig.canvas),
+                  SimpleNamespace(inaxes=dash.ax, xdata=3.0, ydata=2.0, button=1,
+                                  canvas=SimpleNamespace(toolbar=SimpleNamespace(mode="zoom rect")))):
+        dash.on_click(event)
+        assert dash.values()["wavelength"] == CHART_WAVELENGTH[1]
+    restore(dash)
+
+
+def test_calculation_note_from_the_function_and_the_button(dash, tmp_path):
+    path = tmp_path / "notes" / "note.html"
+    page = dash.calculation_note(path)
+    assert path.read_text(encoding="utf-8") == page
+    assert "railnb 0.1.0" in page and "data:image/png;base64," in page
+    for c in dash.assessment.criteria:
+        assert c.name in page
+    dash.note_button.click()
+    link = dash.note_link.value
+    assert "download='calculation_note.html'" in link
+    data = re.search(r"base64,([A-Za-z0-9+/=]+)'", link).group(1)
+    downloaded = base64.b64decode(data).decode("utf-8")
+    assert "Equations used" in downloaded and "secondary: check against the standard" in downloaded
+
+
+def test_widget_holds_the_controls_the_figure_the_verdicts_and_the_note(dash):
+    widget = dash.widget
+
+    def walk(w):
+        yield w
+        for child in getattr(w, "children", ()):
+            yield from walk(child)
+
+    found = list(walk(widget))
+    assert dash.verdicts in found and dash.note_button in found and dash.note_link in found
+    assert all(c in found for c in dash.controls.values())
+
+
+def test_export_table_round_trips_and_names_its_units(dash, tmp_path):
+    table = dash.export_table()
+    (path,) = export.export_dashboard(dash, tmp_path, ("csv",))
+    assert path.name == "acceptability.csv"
+    back = export.read_csv(path)
+    assert list(back) == list(table)
+    for name, (unit, values) in table.items():
+        assert unit == "m" and back[name][0] == "m"
+        np.testing.assert_array_equal(back[name][1], np.asarray(values, dtype=float))
+    np.testing.assert_allclose(table["allowable_sagitta_line_speed"][1], dash.line_speed.get_ydata() * 1e-3,
+                               rtol=1e-12)
+    assert "en13848_d1_allowable_sagitta" in table and "fra_allowable_sagitta" in table
+
+
+def test_secondary_limits_carry_their_label_in_the_legend(dash):
+    (legend,) = dash.fig.legends
+    labels = [t.get_text() for t in legend.get_texts()]
+    assert any("EN 13848-5" in t and "secondary: check against the standard" in t for t in labels)
+    assert any(t.startswith("allowable at the line speed") and "secondary" in t for t in labels)
+    assert any("FRA" in t and "(verified)" in t for t in labels)
+
+
+def test_sliders_are_bounded_with_units_and_start_on_the_case():
+    d = AcceptabilityDashboard(vehicle="tram", speed_kmh=500.0, track_class=0)
+    try:
+        for name, control in d.controls.items():
+            if hasattr(control, "min"):
+                assert control.min <= control.value <= control.max and "[" in control.description, name
+        assert d.values()["speed"] == SPEED_RANGE_KMH[1]  # clipped into the slider's range
+        assert d.values()["vehicle"] == "tram" and d.case().Q == presets.VEHICLES["tram"].Q.value
+        assert units.kmh_to_ms(d.values()["speed"]) == pytest.approx(300 * KMH)
+    finally:
+        plt.close(d.fig)

@@ -1,0 +1,65 @@
+"""railnb.report: the calculation note and the verdict table hold every number of the assessment."""
+
+import html
+import re
+
+import matplotlib.pyplot as plt
+import numpy as np
+import pytest
+
+from railnb import __version__, design, limits, presets, report
+
+
+@pytest.fixture(scope="module")
+def assessment():
+    return limits.assess(2.0, 0.002, 250 / 3.6, presets.build_case(vehicle="electric locomotive"), track_class=8,
+                         insulated_joint=True, curve=design.ILLUSTRATIVE_CURVE, damping_ratio=0.05)
+
+
+def test_verdict_table_shows_every_criterion_in_engineering_units_with_its_label(assessment):
+    page = report.verdict_table_html(assessment)
+    rows = re.findall(r"<tr>(.*?)</tr>", page, flags=re.S)
+    assert len(rows) == 1 + len(assessment.criteria)
+    for row, c in zip(rows[1:], assessment.criteria):
+        assert html.escape(c.name) in row and html.escape(limits.status_label(c.status)) in row
+        scale, unit = (1e-3, "kN") if c.unit == "N" else (1e3, "mm")
+        for number in (c.value, c.limit, c.margin):
+            assert f"{number * scale:.4g}\u2009{unit}" in row
+        assert (">pass<" in row) == bool(c.passes) and (">fail<" in row) != bool(c.passes)
+
+
+def test_calculation_note_has_inputs_equations_sources_results_and_the_version(assessment, tmp_path):
+    fig, ax = plt.subplots()
+    ax.plot([1, 2], [3, 4])
+    path = tmp_path / "a" / "note.html"
+    page = report.calculation_note(assessment, path, figure=fig)
+    plt.close(fig)
+    assert path.read_text(encoding="utf-8") == page
+    assert page.startswith("<!DOCTYPE html>") and "<script" not in page and "http" not in page.split("<body>")[1]
+    assert f"railnb {__version__}" in page and np.__version__ in page
+    for section in ("Results", "Inputs", "Equations used", "Limits: source and status", "Notes"):
+        assert f"<h2>{section}</h2>" in page
+    for what, formula, where in report.EQUATIONS:
+        assert html.escape(formula) in page
+    for item in assessment.inputs:
+        assert html.escape(item.name) in page and html.escape(str(item.source)) in page
+    for c in assessment.criteria:
+        assert html.escape(c.source) in page
+    for note in assessment.notes:
+        assert html.escape(note) in page
+    assert "data:image/png;base64," in page
+    assert ("not acceptable: fails" in page) == (not assessment.acceptable)
+    assert "@media print" in page and "size: A4" in page
+
+
+def test_calculation_note_refuses_what_is_not_an_assessment():
+    with pytest.raises(ValueError, match=r"assessment must be what railnb.limits.assess returns.*got dict"):
+        report.calculation_note({"criteria": ()})
+
+
+def test_text_from_outside_is_escaped():
+    a = limits.assess(10.0, 0.001, 100 / 3.6)
+    tricky = limits.Assessment(a.criteria, a.allowable, (*a.inputs, limits.Input("<b>x</b>", "", "<i>", "", "&")),
+                               ("<script>alert(1)</script>",))
+    page = report.calculation_note(tricky)
+    assert "<script>" not in page and "&lt;script&gt;" in page and "&lt;b&gt;x&lt;/b&gt;" in page
