@@ -93,6 +93,7 @@ class AcceptabilityDashboard(Dashboard):
                                        False),
         }
         self.verdicts = widgets.HTML()
+        self.verdicts.add_class("railnb-verdicts-live")  # the live table (a notebook may show others)
         self.note_button = widgets.Button(description="calculation note (HTML)", layout={"width": "auto"},
                                           tooltip="one printable page: inputs, equations, limits, results")
         self.note_link = widgets.HTML()
