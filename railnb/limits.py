@@ -50,6 +50,19 @@ filter definition was not read (secondary knowledge): the order and exact transf
 function of a given recording car may differ, and so may its D1 value by a few per
 cent (the ``order`` argument shows how much).
 
+The allowable sagitta of a wheel-force limit
+--------------------------------------------
+Every force of the paper's model is linear in the sagitta: F₀ = α·m_NSM·ω_n² times a
+function of n = λ/(V T_n) (:mod:`railnb.defect`). So the largest α for which
+Q + Q_I + the largest increment of the wheel–rail contact force over the whole passage
+(on the dip and in the ringing after it) stays within a limit is one division
+(:func:`allowable_sagitta`), and so is the α at which the contact force reaches −(Q + Q_I)
+and the wheel lifts off. The model cannot follow the wheel in the air, so the allowable
+sagitta is the smaller of the two, and the result says which one governs.
+:func:`allowable_sagitta_curves` draws it against wavelength for several speeds from one
+shock spectrum; :func:`assess` puts every criterion of one defect together, each with its
+value, limit, margin, verdict, status and source (:class:`Assessment`).
+
 What the table does not hold
 ----------------------------
 * EN 13848-5 alert and intervention limits (ranges in an annex): no public copy found.

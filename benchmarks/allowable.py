@@ -1,0 +1,95 @@
+"""The allowable-defect chart: one shock spectrum for every speed, against one per speed.
+
+    python -m benchmarks.allowable            # ~1 min on 2 cores
+    python -m benchmarks.allowable --quick    # a smoke run
+
+The chart of notebook 10 draws the allowable sagitta against wavelength for seven speeds
+(:data:`railnb.dashboards.acceptability.CHART_SPEEDS_KMH` and the line speed). The obvious
+code calls :func:`railnb.limits.allowable_sagitta` per speed on a wavelength grid (1–70 m,
+ratio 1.05 between neighbours: 87 points, 609 spectra); railnb's
+:func:`railnb.limits.allowable_sagitta_curves` computes one spectrum on a grid of frequency
+ratios that serves every speed (145 values of n for 20–300 km/h), and keeps it, so that a
+line-speed move computes nothing new (the third row). Medians of interleaved runs, ratios
+side by side, undamped and damped; the verdict of one point (:func:`railnb.limits.assess`)
+for a new wavelength and for a new sagitta. Printed as a Markdown table.
+"""
+
+from __future__ import annotations
+
+import argparse
+import os
+
+os.environ.setdefault("MPLBACKEND", "Agg")
+
+import numpy as np  # noqa: E402
+
+from railnb import limits, presets, units  # noqa: E402
+from railnb.dashboards.acceptability import CHART_SPEEDS_KMH, CHART_WAVELENGTH, SPEED_RANGE_KMH  # noqa: E402
+
+from .run import interleaved, stats  # noqa: E402
+
+LINE_SPEED_KMH = 250.0
+
+
+def chart_inputs(case):
+    speeds = units.kmh_to_ms(np.array([*CHART_SPEEDS_KMH, LINE_SPEED_KMH]))
+    return speeds, limits.wheel_force_limit(speeds, case.Q).value
+
+
+def per_speed(case, zeta):
+    """The obvious code: allowable_sagitta on a wavelength grid, one call per speed."""
+    speeds, force_limits = chart_inputs(case)
+    lam = np.geomspace(*CHART_WAVELENGTH, 87)
+    return [limits.allowable_sagitta(lam, v, case.Q, case.h_track, case.m_nsm, case.m_track, q, 0.0, zeta)
+            for v, q in zip(speeds, force_limits)]
+
+
+def shared(case, zeta, cached=False):
+    """railnb's chart: one spectrum (computed anew unless ``cached``)."""
+    if not cached:
+        limits._grid_increments.cache_clear()
+    speeds, force_limits = chart_inputs(case)
+    return limits.allowable_sagitta_curves(speeds, case.Q, case.h_track, case.m_nsm, case.m_track, force_limits,
+                                           0.0, zeta, speed_range=tuple(units.kmh_to_ms(np.array(SPEED_RANGE_KMH))))
+
+
+def main(argv=None):
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--quick", action="store_true", help="two repetitions: a smoke run, not a measurement")
+    args = parser.parse_args(argv)
+    reps = 2 if args.quick else 11
+    case = presets.build_case()
+    rows = []
+    for zeta in (0.0, 0.1):
+        shared(case, zeta)  # the same answer, point by point (tests/test_limits.py checks it)
+        times = interleaved({
+            "per speed": lambda: per_speed(case, zeta),
+            "shared": lambda: shared(case, zeta),
+            "shared, kept": lambda: shared(case, zeta, cached=True),
+        }, reps)
+        base = stats(times["per speed"])["median"]
+        for name in ("per speed", "shared", "shared, kept"):
+            s = stats(times[name])
+            rows.append((f"chart, ζ = {zeta:g}", name, s["median"], s["p95"], base / s["median"]))
+    lam = iter(10.0 + 0.01 * np.arange(1000))
+    sag = iter(1e-3 * (5.0 + 0.01 * np.arange(1000)))
+    V = units.kmh_to_ms(LINE_SPEED_KMH)
+    times = interleaved({
+        "new wavelength": lambda: limits.assess(next(lam), 0.005, V, case, track_class=9),
+        "new sagitta": lambda: limits.assess(10.0, next(sag), V, case, track_class=9),
+    }, reps * 3)
+    for name in ("new wavelength", "new sagitta"):
+        s = stats(times[name])
+        rows.append(("assess, one point", name, s["median"], s["p95"], float("nan")))
+    print(f"{'quick run: ' if args.quick else ''}{os.cpu_count()} cores, load average "
+          f"{', '.join(f'{x:.1f}' for x in os.getloadavg())}")
+    print("| path | code | median [ms] | p95 [ms] | vs per speed |")
+    print("|---|---|---|---|---|")
+    for path, name, median, p95, ratio in rows:
+        shown = "—" if np.isnan(ratio) else f"{ratio:.1f}×"
+        print(f"| {path} | {name} | {1e3 * median:.1f} | {1e3 * p95:.1f} | {shown} |")
+    return rows
+
+
+if __name__ == "__main__":
+    main()
