@@ -1341,7 +1341,7 @@ def allowable_sagitta(wavelength, speed, Q, h, m_nsm, m_track, force_limit, semi
     semi = check("semi_static_load", semi_static_load, "N")
     zeta = check("damping_ratio", damping_ratio, "-", 0.0, 1.0, high_open=True)
     moving = m_nsm + m_track
-    n = _frequency_ratio(wavelength, speed, 2.0 * np.pi * np.sqrt(moving / h))
+    n = _frequency_ratio(wavelength, speed, track.natural_period(h, m_nsm, m_track))
     scale = h * m_nsm / moving  # F₀/α = m_NSM ω_n²
     top, unloading = _increments(n, zeta, m_nsm / moving, force)
     base = Q + semi
@@ -1479,7 +1479,7 @@ def allowable_sagitta_curves(speed, Q, h, m_nsm, m_track, force_limit, semi_stat
         raise ValueError(f"speed_range [m/s] must hold every speed, 0 < low <= {speed.min():g} and high >= "
                          f"{speed.max():g}; got {speed_range!r}")
     moving = m_nsm + m_track
-    period = 2.0 * np.pi * np.sqrt(moving / h)
+    period = float(track.natural_period(h, m_nsm, m_track))
     log_step = float(np.log1p(step))
     k_low = int(np.floor(np.log(shortest / (fast * period)) / log_step))
     k_high = int(np.ceil(np.log(longest / (slow * period)) / log_step))
