@@ -152,3 +152,23 @@ def test_private_api_benchmark_runs_both_paths_to_the_same_frames(tmp_path):
         assert len(c["private_s"]) == len(c["public_s"]) == len(c["kinds"])
     text = mpl_private.markdown(results)
     assert "`conclusions.ConclusionsDashboard`" in text and "| frames differ |" in text
+
+
+def test_allowable_chart_benchmark_runs_and_compares_the_same_curves(capsys):
+    """benchmarks/allowable.py (quick): its rows, and the two codes it times give one chart."""
+    from benchmarks import allowable
+
+    rows = allowable.main(["--quick"])
+    assert [r[:2] for r in rows] == [
+        (f"chart, ζ = {z:g}", code) for z in (0.0, 0.1) for code in ("per speed", "shared", "shared, kept")
+    ] + [("assess, one point", "new wavelength"), ("assess, one point", "new sagitta")]
+    assert all(r[2] > 0 and r[3] >= r[2] for r in rows)
+    assert "| path | code | median [ms]" in capsys.readouterr().out
+    case = allowable.presets.build_case()
+    curves = allowable.shared(case, 0.0)
+    speeds, force_limits = allowable.chart_inputs(case)
+    for j, (v, q) in enumerate(zip(speeds, force_limits)):  # the obvious code at the chart's wavelengths
+        ok = np.isfinite(curves.sagitta[j])
+        one = allowable.limits.allowable_sagitta(curves.wavelength[j, ok], v, case.Q, case.h_track, case.m_nsm,
+                                                 case.m_track, q)
+        np.testing.assert_allclose(curves.sagitta[j, ok], one.sagitta, rtol=1e-9)
