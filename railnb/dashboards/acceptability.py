@@ -210,7 +210,8 @@ class AcceptabilityDashboard(Dashboard):
                                  f"{units.kg_to_tonne(case.m_track):.3g} t"),
             ("T_n; n = λ/(V T_n)", f"{a.value('natural period') * 1e3:.4g} ms; {a.value('frequency ratio'):.4g}"),
             ("semi-static load Q_I", fmt(units.n_to_kn(a.value("semi-static load")), "kN")),
-            ("allowable sagitta here", fmt(units.m_to_mm(allowed.sagitta), "mm") + f" ({allowed.governed_by})"),
+            ("allowable sagitta here", fmt(units.m_to_mm(allowed.sagitta), "mm")
+             + f" ({allowed.governed_by}; {limits.status_label(a.criterion(limits.ALLOWABLE).status)})"),
             ("wheel lifts off from", fmt(units.m_to_mm(allowed.lift_off), "mm")),
         ])
 
