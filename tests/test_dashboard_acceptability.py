@@ -12,6 +12,7 @@ from railnb import design, export, limits, loads, presets, units
 from railnb.dashboards.acceptability import (
     CHART_SPEEDS_KMH,
     CHART_WAVELENGTH,
+    JOINT_CHOICES,
     SPEED_RANGE_KMH,
     AcceptabilityDashboard,
 )
@@ -29,9 +30,9 @@ def dash():
 SETTINGS = [
     {},
     {"speed": 120.0, "wavelength": 4.0, "sagitta": 3.0, "vehicle": "22.5 t freight wagon", "ballast": "fouled",
-     "cant_deficiency": 100.0, "track_class": 4},
+     "cant_deficiency": 100.0, "track_class": "class 4"},
     {"speed": 80.0, "wavelength": 1.5, "sagitta": 12.0, "vehicle": "tram", "pad": "soft", "subgrade": "poor",
-     "damping_ratio": 0.1, "insulated_joint": True, "track_class": 0},
+     "damping_ratio": 0.1, "insulated_joint": JOINT_CHOICES[1], "track_class": "none"},
 ]
 
 
@@ -42,7 +43,7 @@ def the_case(v):
 def restore(dash):
     dash.set(speed=300.0, wavelength=10.0, sagitta=10.0, cant_deficiency=0.0, damping_ratio=0.0,
              vehicle="high-speed trainset", rail="60E1", sleeper="concrete mono-block", pad="medium",
-             ballast="good", subgrade="good", track_class=9, insulated_joint=False)
+             ballast="good", subgrade="good", track_class="class 9", insulated_joint=JOINT_CHOICES[0])
 
 
 @pytest.mark.parametrize("values", SETTINGS)
@@ -69,12 +70,13 @@ def test_chart_lines_are_the_allowable_sagitta_and_the_geometry_limits(dash, val
     en = limits.en13848_allowable_sagitta(grid, v["speed"] * KMH).value
     np.testing.assert_allclose(dash.en_line.get_ydata(), en * 1e3, rtol=1e-12)
     fra = dash.fra_line.get_ydata()
-    if v["track_class"]:
-        np.testing.assert_allclose(fra, limits.fra_allowable_sagitta(grid, v["track_class"]).value * 1e3, rtol=1e-12)
+    if v["track_class"] != "none":
+        assert dash.track_class() == int(v["track_class"][-1])
+        np.testing.assert_allclose(fra, limits.fra_allowable_sagitta(grid, dash.track_class()).value * 1e3, rtol=1e-12)
     else:
         assert len(fra) == 0
     bane = dash.bane_line.get_ydata()
-    if v["insulated_joint"]:
+    if v["insulated_joint"] == JOINT_CHOICES[1]:
         np.testing.assert_allclose(bane, limits.bane_nor_allowable_sagitta(grid, v["speed"] * KMH).value * 1e3,
                                    rtol=1e-12)
     else:
@@ -91,7 +93,8 @@ def test_verdict_table_is_assess_and_follows_the_sliders(dash, values):
     curve = None if not v["cant_deficiency"] else {**design.ILLUSTRATIVE_CURVE,
                                                    "cant_deficiency": v["cant_deficiency"] * 1e-3}
     a = limits.assess(v["wavelength"], v["sagitta"] * 1e-3, v["speed"] * KMH, case,
-                      track_class=v["track_class"] or None, insulated_joint=v["insulated_joint"], curve=curve,
+                      track_class=None if v["track_class"] == "none" else int(v["track_class"].split()[1]),
+                      insulated_joint=v["insulated_joint"] == JOINT_CHOICES[1], curve=curve,
                       damping_ratio=v["damping_ratio"])
     assert [c.value for c in dash.assessment.criteria] == pytest.approx([c.value for c in a.criteria], rel=1e-12)
     html = dash.verdicts.value
@@ -135,7 +138,7 @@ def test_every_control_changes_the_chart_or_the_verdict(dash):
         before = state()
         original = control.value
         if hasattr(control, "options"):
-            new = [o for o in getattr(control, "_options_values", control.options) if o != original][0]
+            new = [o for o in control.options if o != original][0]
         else:
             new = control.min + 0.37 * (control.max - control.min)
         dash.set(**{name: new})
@@ -226,7 +229,7 @@ def test_secondary_limits_carry_their_label_in_the_legend(dash):
 
 
 def test_sliders_are_bounded_with_units_and_start_on_the_case():
-    d = AcceptabilityDashboard(vehicle="tram", speed_kmh=500.0, track_class=0)
+    d = AcceptabilityDashboard(vehicle="tram", speed_kmh=500.0, track_class=None)
     try:
         for name, control in d.controls.items():
             if hasattr(control, "min"):
@@ -234,5 +237,6 @@ def test_sliders_are_bounded_with_units_and_start_on_the_case():
         assert d.values()["speed"] == SPEED_RANGE_KMH[1]  # clipped into the slider's range
         assert d.values()["vehicle"] == "tram" and d.case().Q == presets.VEHICLES["tram"].Q.value
         assert units.kmh_to_ms(d.values()["speed"]) == pytest.approx(300 * KMH)
+        assert d.track_class() is None and d.values()["track_class"] == "none" and not d.insulated_joint()
     finally:
         plt.close(d.fig)

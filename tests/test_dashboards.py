@@ -241,8 +241,8 @@ def _moves_show_full_draws(dashboard):
         if hasattr(control, "min"):
             values = (*(start + step * control.step for step in (1, 2, 3)), control.max, control.min, start)
             values = [min(control.max, v) for v in values]
-        else:  # a choice: two others, then back (its values: options may be (label, value) pairs)
-            options = list(getattr(control, "_options_values", control.options))
+        else:  # a choice: two others, then back
+            options = list(control.options)
             values = [o for o in options if o != start][:2] + [start]
         for value in values:
             before = dashboard._limits()

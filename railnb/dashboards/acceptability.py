@@ -35,7 +35,7 @@ from ._base import Dashboard, slider
 from ._controls import fmt
 
 __all__ = ["AcceptabilityDashboard", "CHART_SPEEDS_KMH", "CHART_WAVELENGTH", "CHART_SAGITTA_MM",
-           "SPEED_RANGE_KMH", "FRA_CHOICES"]
+           "SPEED_RANGE_KMH", "FRA_CHOICES", "JOINT_CHOICES"]
 
 #: The speeds of the thin curves: the upper ends of EN 13848-5's speed bands, and 40 km/h. [km/h]
 CHART_SPEEDS_KMH = (40.0, 80.0, 120.0, 160.0, 230.0, 300.0)
@@ -45,8 +45,11 @@ SPEED_RANGE_KMH = (20.0, 300.0)
 CHART_WAVELENGTH = (1.0, 70.0)
 #: The chart's sagitta axis, fixed (a fixed log axis blits on every move). [mm]
 CHART_SAGITTA_MM = (0.1, 1000.0)
-#: The FRA classes offered: none, or 1–9 (49 CFR 213.63, 213.331).
-FRA_CHOICES = (("none", 0), *((f"class {c}", c) for c in limits.FRA_CLASSES))
+#: The FRA classes offered: none, or 1–9 (49 CFR 213.63, 213.331); plain labels, read back by
+#: :meth:`AcceptabilityDashboard.track_class`.
+FRA_CHOICES = ("none", *(f"class {c}" for c in limits.FRA_CLASSES))
+#: At an insulated joint or not (Bane NOR's tolerance applies there only).
+JOINT_CHOICES = ("no", "yes: Bane NOR applies")
 #: Points of the geometry limits' curves (log-spaced over :data:`CHART_WAVELENGTH`).
 GEOMETRY_POINTS = 160
 
@@ -55,7 +58,7 @@ _LAYOUT = {"width": "470px"}
 
 
 def _choice(description, options, value=None):
-    """A drop-down list as wide as the sliders (options: a list, or (label, value) pairs)."""
+    """A drop-down list of plain options, as wide as the sliders."""
     kwargs = {} if value is None else {"value": value}
     return widgets.Dropdown(options=list(options), description=description, style=dict(_STYLE),
                             layout=dict(_LAYOUT), **kwargs)
@@ -88,9 +91,8 @@ class AcceptabilityDashboard(Dashboard):
             "pad": _choice("rail pads", names["pad"], pad),
             "ballast": _choice("ballast", names["ballast"], ballast),
             "subgrade": _choice("subgrade", names["subgrade"], subgrade),
-            "track_class": _choice("FRA track class", FRA_CHOICES, track_class),
-            "insulated_joint": _choice("dip at an insulated joint", (("no", False), ("yes: Bane NOR applies", True)),
-                                       False),
+            "track_class": _choice("FRA track class", FRA_CHOICES, f"class {track_class}" if track_class else "none"),
+            "insulated_joint": _choice("dip at an insulated joint", JOINT_CHOICES, JOINT_CHOICES[0]),
         }
         self.verdicts = widgets.HTML()
         self.verdicts.add_class("railnb-verdicts-live")  # the live table (a notebook may show others)
@@ -142,6 +144,15 @@ class AcceptabilityDashboard(Dashboard):
         v = self.values()
         return _case(tuple((kind, v[kind]) for kind in ("rail", "sleeper", "pad", "ballast", "subgrade", "vehicle")))
 
+    def track_class(self):
+        """The FRA class of the drop-down, 1–9, or None."""
+        choice = self.values()["track_class"]
+        return None if choice == FRA_CHOICES[0] else int(choice.split()[1])
+
+    def insulated_joint(self):
+        """True if the drop-down says the dip is at an insulated joint."""
+        return self.values()["insulated_joint"] == JOINT_CHOICES[1]
+
     def curve(self):
         """The curve of the cant deficiency slider, with the illustrative h_CG and e; None on straight track."""
         cant = units.mm_to_m(self.values()["cant_deficiency"])
@@ -167,11 +178,11 @@ class AcceptabilityDashboard(Dashboard):
         v = self.values()
         V = units.kmh_to_ms(v["speed"])
         lam = self.geometry_wavelength
-        fra = v["track_class"]
+        fra = self.track_class()
         return {
             "en13848_d1": limits.en13848_allowable_sagitta(lam, V),
             "fra": limits.fra_allowable_sagitta(lam, fra) if fra else None,
-            "bane_nor": limits.bane_nor_allowable_sagitta(lam, V) if v["insulated_joint"] else None,
+            "bane_nor": limits.bane_nor_allowable_sagitta(lam, V) if self.insulated_joint() else None,
         }
 
     def assess(self, case=None):
@@ -179,7 +190,7 @@ class AcceptabilityDashboard(Dashboard):
         case = case or self.case()
         v = self.values()
         return limits.assess(v["wavelength"], units.mm_to_m(v["sagitta"]), units.kmh_to_ms(v["speed"]), case,
-                             track_class=v["track_class"] or None, insulated_joint=v["insulated_joint"],
+                             track_class=self.track_class(), insulated_joint=self.insulated_joint(),
                              curve=self.curve(), damping_ratio=v["damping_ratio"])
 
     def update(self):
