@@ -196,3 +196,21 @@ def test_browser_report_scores_every_goal_per_slider():
     text = "\n".join(browser.markdown_sections({"browser": details}))
     assert "| 01_x.ipynb | fast [m] | 8/8 | 67.5 ms |" in text
     assert "*ipympl figure, beside it*" in text
+def test_allowable_chart_benchmark_runs_and_compares_the_same_curves(capsys):
+    """benchmarks/allowable.py (quick): its rows, and the two codes it times give one chart."""
+    from benchmarks import allowable
+
+    rows = allowable.main(["--quick"])
+    assert [r[:2] for r in rows] == [
+        (f"chart, ζ = {z:g}", code) for z in (0.0, 0.1) for code in ("per speed", "shared", "shared, kept")
+    ] + [("assess, one point", "new wavelength"), ("assess, one point", "new sagitta")]
+    assert all(r[2] > 0 and r[3] >= r[2] for r in rows)
+    assert "| path | code | median [ms]" in capsys.readouterr().out
+    case = allowable.presets.build_case()
+    curves = allowable.shared(case, 0.0)
+    speeds, force_limits = allowable.chart_inputs(case)
+    for j, (v, q) in enumerate(zip(speeds, force_limits)):  # the obvious code at the chart's wavelengths
+        ok = np.isfinite(curves.sagitta[j])
+        one = allowable.limits.allowable_sagitta(curves.wavelength[j, ok], v, case.Q, case.h_track, case.m_nsm,
+                                                 case.m_track, q)
+        np.testing.assert_allclose(curves.sagitta[j, ok], one.sagitta, rtol=1e-9)
