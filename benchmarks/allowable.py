@@ -26,7 +26,7 @@ import numpy as np  # noqa: E402
 from railnb import limits, presets, units  # noqa: E402
 from railnb.dashboards.acceptability import CHART_SPEEDS_KMH, CHART_WAVELENGTH, SPEED_RANGE_KMH  # noqa: E402
 
-from .run import interleaved, stats  # noqa: E402
+from .timing import interleaved, stats  # noqa: E402
 
 LINE_SPEED_KMH = 250.0
 

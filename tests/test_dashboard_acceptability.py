@@ -1,7 +1,5 @@
 """The acceptability dashboard, headless: the chart's lines and the verdict table are the physics."""
 
-import base64
-import re
 from types import SimpleNamespace
 
 import matplotlib.pyplot as plt
@@ -185,11 +183,12 @@ def test_calculation_note_from_the_function_and_the_button(dash, tmp_path):
     assert "railnb 0.1.0" in page and "data:image/png;base64," in page
     for c in dash.assessment.criteria:
         assert c.name in page
+    sent = []
+    dash.note_link.send = lambda content, buffers=None: sent.append((content, buffers))
     dash.note_button.click()
-    link = dash.note_link.value
-    assert "download='calculation_note.html'" in link
-    data = re.search(r"base64,([A-Za-z0-9+/=]+)'", link).group(1)
-    downloaded = base64.b64decode(data).decode("utf-8")
+    [(content, [data])] = sent
+    assert content == {"type": "download", "name": "calculation_note.html", "mime": "text/html"}
+    downloaded = bytes(data).decode("utf-8")
     assert "Equations used" in downloaded and "secondary: check against the standard" in downloaded
 
 

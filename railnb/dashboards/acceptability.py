@@ -22,7 +22,6 @@ wavelength).
 
 from __future__ import annotations
 
-import base64
 import html
 from functools import cached_property, lru_cache
 
@@ -31,8 +30,9 @@ import matplotlib
 import numpy as np
 
 from .. import design, limits, loads, presets, report, units
-from ._base import Dashboard, slider
+from ._base import Dashboard, choice, slider
 from ._controls import fmt
+from ._frontend import Download
 
 __all__ = ["AcceptabilityDashboard", "CHART_SPEEDS_KMH", "CHART_WAVELENGTH", "CHART_SAGITTA_MM",
            "SPEED_RANGE_KMH", "FRA_CHOICES", "JOINT_CHOICES"]
@@ -52,17 +52,6 @@ FRA_CHOICES = ("none", *(f"class {c}" for c in limits.FRA_CLASSES))
 JOINT_CHOICES = ("no", "yes: Bane NOR applies")
 #: Points of the geometry limits' curves (log-spaced over :data:`CHART_WAVELENGTH`).
 GEOMETRY_POINTS = 160
-
-_STYLE = {"description_width": "190px"}
-_LAYOUT = {"width": "470px"}
-
-
-def _choice(description, options, value=None):
-    """A drop-down list of plain options, as wide as the sliders."""
-    kwargs = {} if value is None else {"value": value}
-    return widgets.Dropdown(options=list(options), description=description, style=dict(_STYLE),
-                            layout=dict(_LAYOUT), **kwargs)
-
 
 @lru_cache(maxsize=64)
 def _case(choices):
@@ -85,20 +74,20 @@ class AcceptabilityDashboard(Dashboard):
             "sagitta": slider("defect sagitta α [mm]", sagitta_mm, 0.1, 50.0, 0.1, ".1f"),
             "cant_deficiency": slider("cant deficiency I [mm]", 0.0, 0.0, 150.0, 1.0, ".0f"),
             "damping_ratio": slider("damping ratio ζ [-]", 0.0, 0.0, 0.3, 0.01, ".2f"),
-            "vehicle": _choice("vehicle", names["vehicle"], vehicle),
-            "rail": _choice("rail", names["rail"], rail),
-            "sleeper": _choice("sleepers", names["sleeper"], sleeper),
-            "pad": _choice("rail pads", names["pad"], pad),
-            "ballast": _choice("ballast", names["ballast"], ballast),
-            "subgrade": _choice("subgrade", names["subgrade"], subgrade),
-            "track_class": _choice("FRA track class", FRA_CHOICES, f"class {track_class}" if track_class else "none"),
-            "insulated_joint": _choice("dip at an insulated joint", JOINT_CHOICES, JOINT_CHOICES[0]),
+            "vehicle": choice("vehicle", names["vehicle"], vehicle),
+            "rail": choice("rail", names["rail"], rail),
+            "sleeper": choice("sleepers", names["sleeper"], sleeper),
+            "pad": choice("rail pads", names["pad"], pad),
+            "ballast": choice("ballast", names["ballast"], ballast),
+            "subgrade": choice("subgrade", names["subgrade"], subgrade),
+            "track_class": choice("FRA track class", FRA_CHOICES, f"class {track_class}" if track_class else "none"),
+            "insulated_joint": choice("dip at an insulated joint", JOINT_CHOICES, JOINT_CHOICES[0]),
         }
         self.verdicts = widgets.HTML()
         self.verdicts.add_class("railnb-verdicts-live")  # the live table (a notebook may show others)
         self.note_button = widgets.Button(description="calculation note (HTML)", layout={"width": "auto"},
                                           tooltip="one printable page: inputs, equations, limits, results")
-        self.note_link = widgets.HTML()
+        self.note_link = Download()  # hands the page to the browser; a link to it stays
         self.note_button.on_click(self._on_note)
         self.geometry_wavelength = np.geomspace(*CHART_WAVELENGTH, GEOMETRY_POINTS)
         super().__init__()
@@ -128,11 +117,19 @@ class AcceptabilityDashboard(Dashboard):
         ax.grid(True, which="major", color="0.88", lw=0.8)
         ax.grid(True, which="minor", color="0.95", lw=0.5)
         # A figure legend, beside the axes: not part of the axes' extent (what a redraw repaints)
-        self.fig.legend(handles=ax.get_lines(), loc="upper left", bbox_to_anchor=(0.6, 0.96), fontsize="x-small",
-                        borderaxespad=0.0)
+        self.legend = self.fig.legend(handles=ax.get_lines(), loc="upper right", bbox_to_anchor=(0.99, 0.96),
+                                      fontsize="x-small", borderaxespad=0.0)
 
     def layout(self):
-        self.fig.subplots_adjust(left=0.08, right=0.58, bottom=0.11, top=0.96)
+        # Margins in pixels, for the labels' and the legend's fixed font size (fractions of the
+        # figure cut them when it is fitted narrower than designed): the legend in a column of
+        # its own measured width at the right, the axes up to it.
+        w, h = self.fig.get_size_inches() * self.fig.dpi
+        legend_w = self.legend.get_window_extent(self.fig.canvas.get_renderer()).width
+        edge = 10.0  # [px] from the figure's right edge and between the legend and the axes
+        self.legend.set_bbox_to_anchor((1 - edge / w, 1 - 21 / h))
+        self.fig.subplots_adjust(left=84 / w, right=max(0.3, 1 - (legend_w + 3 * edge) / w),
+                                 bottom=62 / h, top=1 - 21 / h)
 
     def animated_artists(self):
         return [*self.speed_lines, self.line_speed, self.lift_line, self.en_line, self.fra_line, self.bane_line,
@@ -263,11 +260,9 @@ class AcceptabilityDashboard(Dashboard):
         return report.calculation_note(self.assessment, path, figure=self.fig)
 
     def _on_note(self, _button):
-        page = self.calculation_note().encode("utf-8")
-        data = base64.b64encode(page).decode("ascii")
-        name = "calculation_note.html"
-        self.note_link.value = (f"<a download='{name}' href='data:text/html;charset=utf-8;base64,{data}'>"
-                                f"download {name} ({len(page) / 1e3:.0f} kB)</a>")
+        with self.lock:  # the note draws the figure into it
+            page = self.calculation_note().encode("utf-8")
+        self.note_link.send_file("calculation_note.html", page, "text/html")
 
     @cached_property
     def widget(self):

@@ -143,7 +143,9 @@ class RandomTrackDashboard(Dashboard):
         """Set controls by name (as :meth:`Dashboard.set`), then update and redraw once.
 
         A new spectrum is set first, so that the band sliders take its range before any band
-        value given with it."""
+        value given with it. Controls set to the values they have change nothing: no redraw,
+        as a slider set to its own value sends no event."""
+        before = self.values()
         self._holding = True
         try:
             if "spectrum" in values:
@@ -152,7 +154,8 @@ class RandomTrackDashboard(Dashboard):
             super().set(**values)
         finally:
             self._holding = False
-        self._on_change(None)
+        if self.values() != before:
+            self._on_change(None)
         return self
 
     def _on_change(self, change):
