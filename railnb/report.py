@@ -107,13 +107,17 @@ def _cell(value, unit, name=""):
     return f"<td style='{_NUM}'>{text}\u2009{html.escape(shown)}</td>" if shown else f"<td style='{_NUM}'>{text}</td>"
 
 
-def verdict_table_html(assessment) -> str:
+def verdict_table_html(assessment, compact=False) -> str:
     """The criteria of an assessment as an HTML table, in kN and mm, with verdict and status label.
 
     Parameters
     ----------
     assessment : railnb.limits.Assessment
         What :func:`railnb.limits.assess` returned.
+    compact : bool, optional
+        For a dashboard's live read-out: the table's cells short and never wrapped (number,
+        criterion, value, limit, margin, verdict, status), and under it one numbered line per
+        criterion with its quantity, status label, source and what it applies to. [-]
 
     Returns
     -------
@@ -130,6 +134,8 @@ def verdict_table_html(assessment) -> str:
     >>> page.count("<tr>"), "check against the standard" in page
     (5, True)
     """
+    if compact:
+        return _compact_table(assessment)
     rows = []
     for row in assessment.table():
         verdict = row["verdict"]
@@ -147,6 +153,27 @@ def verdict_table_html(assessment) -> str:
                    ("criterion", "value", "limit", "margin", "verdict", "status", "source, applies to"))
     return (f"<table class='railnb-verdicts' style='border-collapse:collapse'><tr>{head}</tr>"
             f"{''.join(rows)}</table>")
+
+
+def _compact_table(assessment) -> str:
+    nowrap = _TD + ";white-space:nowrap"
+    rows, notes = [], []
+    for k, row in enumerate(assessment.table(), start=1):
+        verdict = row["verdict"]
+        rows.append(
+            "<tr>"
+            f"<td style='{_NUM}'>{k}</td><td style='{nowrap}'>{html.escape(row['criterion'])}</td>"
+            + _cell(row["value"], row["unit"]) + _cell(row["limit"], row["unit"]) + _cell(row["margin"], row["unit"])
+            + f"<td style='{nowrap};{_VERDICT[verdict]}'>{verdict}</td>"
+            f"<td style='{nowrap}'><span style='{_LABEL}'>{html.escape(row['status'])}</span></td>"
+            "</tr>"
+        )
+        notes.append(f"<li>{html.escape(row['quantity'])}; <span style='{_LABEL}'>{html.escape(row['label'])}</span>; "
+                     f"{html.escape(row['source'])}; <i>{html.escape(row['applies_to'])}</i></li>")
+    head = "".join(f"<th style='{_TH};white-space:nowrap'>{h}</th>" for h in
+                   ("", "criterion", "value", "limit", "margin", "verdict", "status"))
+    return (f"<table class='railnb-verdicts' style='border-collapse:collapse'><tr>{head}</tr>"
+            f"{''.join(rows)}</table><ol style='{_SMALL};margin:0.3em 0;padding-left:1.6em'>{''.join(notes)}</ol>")
 
 
 def _figure_png(figure) -> str:

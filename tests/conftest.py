@@ -77,3 +77,14 @@ def make_dashboard(request):
     yield make
     for d in made:
         plt.close(d.fig)
+
+
+@pytest.fixture(autouse=True)
+def _close_new_figures():
+    """Close the figures a test opened (a module's shared dashboard, made before, stays):
+    pyplot keeps every figure until closed, and past 20 it warns, which fails the test that
+    happens to open the 21st."""
+    before = set(plt.get_fignums())
+    yield
+    for number in set(plt.get_fignums()) - before:
+        plt.close(number)

@@ -28,7 +28,7 @@ def d():
 
 
 def readout(dash):
-    rows = re.findall(r"<tr><td[^>]*>(.*?)</td><td><b>(.*?)</b></td></tr>", dash.readout.value)
+    rows = re.findall(r"<tr><td[^>]*>(.*?)</td><td[^>]*><b>(.*?)</b></td></tr>", dash.readout.value)
     return {label.strip(): value for label, value in rows}
 
 

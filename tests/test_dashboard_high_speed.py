@@ -22,7 +22,7 @@ def d():
 
 def readout(dash):
     """The read-out as {label: value} (HTML stripped)."""
-    rows = re.findall(r"<tr><td[^>]*>(.*?)</td><td><b>(.*?)</b></td></tr>", dash.readout.value)
+    rows = re.findall(r"<tr><td[^>]*>(.*?)</td><td[^>]*><b>(.*?)</b></td></tr>", dash.readout.value)
     return {label.strip(): value for label, value in rows}
 
 

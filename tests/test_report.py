@@ -63,3 +63,18 @@ def test_text_from_outside_is_escaped():
                                ("<script>alert(1)</script>",))
     page = report.calculation_note(tricky)
     assert "<script>" not in page and "&lt;script&gt;" in page and "&lt;b&gt;x&lt;/b&gt;" in page
+
+
+def test_compact_table_never_wraps_its_cells_and_keeps_every_label():
+    from railnb import limits
+
+    assessment = limits.assess(10.0, 0.010, 300 / 3.6)
+    rows = assessment.table()
+    page = report.verdict_table_html(assessment, compact=True)
+    cells = re.findall(r"<t[dh] style='([^']*)'", page)
+    assert cells and all("white-space:nowrap" in style for style in cells)
+    assert page.count("<li>") == len(rows)  # one line per criterion under the table
+    for row in rows:
+        assert html.escape(row["criterion"]) in page and html.escape(row["source"]) in page
+    secondary = sum(row["status"] == "secondary" for row in rows)
+    assert secondary and page.count("secondary: check against the standard") == secondary

@@ -241,7 +241,7 @@ class AcceptabilityDashboard(Dashboard):
         head = ("<b style='color:#0a6b0a'>acceptable: every criterion passes</b>" if a.acceptable else
                 "<b style='color:#b00000'>not acceptable: fails " + html.escape("; ".join(a.failing)) + "</b>")
         notes = "".join(f"<li>{html.escape(note)}</li>" for note in a.notes)
-        return (f"<div style='font-size:90%'>{head}{report.verdict_table_html(a)}"
+        return (f"<div style='font-size:90%'>{head}{report.verdict_table_html(a, compact=True)}"
                 f"<ul style='margin:0.3em 0;color:#444'>{notes}</ul></div>")
 
     # -- interaction ----------------------------------------------------------------------

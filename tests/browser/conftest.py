@@ -60,7 +60,9 @@ def _unavailable(reason: str):
     pytest.skip(f"{reason}; browser tests skipped (install Debian's chromium: apt-get install -y chromium)")
 
 
-@pytest.fixture(scope="session")
+# Package scope, not session: Playwright's sync API keeps an event loop running in this
+# thread while it is started, and the tests after these (asyncio.run) need none running.
+@pytest.fixture(scope="package")
 def playwright_instance():
     problem = lab.chromium_problem()
     if problem:
@@ -71,14 +73,14 @@ def playwright_instance():
         yield p
 
 
-@pytest.fixture(scope="session")
+@pytest.fixture(scope="package")
 def browser(playwright_instance):
     b = lab.launch_chromium(playwright_instance)
     yield b
     b.close()
 
 
-@pytest.fixture(scope="session")
+@pytest.fixture(scope="package")
 def notebook_copy(tmp_path_factory) -> Path:
     """A throwaway copy of notebooks/ (plus anything beside the notebooks they read)."""
     root = tmp_path_factory.mktemp("notebooks")
@@ -88,7 +90,7 @@ def notebook_copy(tmp_path_factory) -> Path:
     return root
 
 
-@pytest.fixture(scope="session")
+@pytest.fixture(scope="package")
 def lab_server(playwright_instance, tmp_path_factory, notebook_copy):
     home = tmp_path_factory.mktemp("lab-home")
     root = tmp_path_factory.mktemp("lab-root")
@@ -97,7 +99,7 @@ def lab_server(playwright_instance, tmp_path_factory, notebook_copy):
         yield server
 
 
-@pytest.fixture(scope="session")
+@pytest.fixture(scope="package")
 def voila_server(playwright_instance, tmp_path_factory, notebook_copy):
     home = tmp_path_factory.mktemp("voila-home")
     root = tmp_path_factory.mktemp("voila-root")
