@@ -90,7 +90,8 @@ References
    D1 3–25 m, D2 25–70 m, D3 70–150 m (secondary, ``shared/LIMITS.md``).
 .. [6] EN 14363 / UIC 518: Q_max,lim = 90 kN + Q₀ with the speed-band caps, as
    reproduced in ``shared/LIMITS.md`` (secondary). The quantity is the vertical wheel
-   force Q filtered at 20 Hz, 99.85 % percentile (gensys.se/course/UIC518_tests.html).
+   force Q filtered at 20 Hz, 99.85 % percentile (UIC 518's test table as reproduced on
+   gensys.se/course/UIC518_tests.html: secondary too, and not in ``shared/LIMITS.md``).
 .. [7] Bane NOR, Teknisk regelverk, "TABELL: Toleranser for høydefeil på kjøreflaten
    isolerte skjøter - målebasis = 1 m" (maintenance limits, unloaded track) and the
    quality classes Q0–Q5 of "Overbygning/Vedlikehold/Sporets geometri, beliggenhet og
@@ -380,7 +381,9 @@ for low, high, mm in ((None, 80, 28), (80, 120, 26), (120, 160, 23), (160, 230, 
 # EN 14363 / UIC 518: 90 kN + Q0, capped at 200/190/180/170/160 kN.
 _rows.append(Limit("EN 14363", "vertical wheel force Q, increment over the static load Q0", 90e3, "N",
                    "secondary", _EN14363, "shared/LIMITS.md (as reproduced in secondary sources)",
-                   "90 kN + Q0", note="Q filtered at 20 Hz, 99.85 % percentile (UIC 518 test procedure)"))
+                   "90 kN + Q0", note="Q filtered at 20 Hz, 99.85 % percentile: the UIC 518 test table as "
+                                      "reproduced on gensys.se/course/UIC518_tests.html (secondary; not in "
+                                      "shared/LIMITS.md)"))
 for low, high, kn in ((None, 160, 200), (160, 200, 190), (200, 250, 180), (250, 300, 170), (300, None, 160)):
     _rows.append(Limit("EN 14363", "vertical wheel force Q, cap by speed", kn * 1e3, "N", "secondary",
                        _EN14363, "shared/LIMITS.md (as reproduced in secondary sources)", f"{kn} kN",
@@ -591,8 +594,8 @@ def en13848_d1_limit(speed):
     Notes
     -----
     Compare it with :func:`d1_mean_to_peak` of the dip, not with the sagitta: the band
-    filter changes what a recording car sees. Above 300 km/h the standard defers to the
-    high-speed TSI; a ``ValueError`` says so.
+    filter changes what a recording car sees. The limits railnb has (``shared/LIMITS.md``)
+    end at 300 km/h; above it there is none here, and a ``ValueError`` says so.
 
     Examples
     --------
@@ -626,8 +629,10 @@ def wheel_force_limit(speed, static_load):
     Notes
     -----
     The limit is on the **wheel–rail contact force** (EN 14363 calls the vertical wheel
-    force Q; railnb's Q is the static wheel load, EN 14363's Q₀) as measured in an on-track test
-    (filtered at 20 Hz, 99.85 % percentile), not on the force into the track.
+    force Q; railnb's Q is the static wheel load, EN 14363's Q₀) as measured in an on-track test,
+    not on the force into the track. The measurement (filtered at 20 Hz, 99.85 % percentile)
+    is UIC 518's test table as reproduced on gensys.se/course/UIC518_tests.html (secondary;
+    not in ``shared/LIMITS.md``).
 
     Examples
     --------
@@ -1307,7 +1312,9 @@ def allowable_sagitta(wavelength, speed, Q, h, m_nsm, m_track, force_limit, semi
     show them. For ``force="track"`` the lift-off is still that of the contact force.
 
     *The peak, not a measurement.* EN 14363 limits the contact force measured on a
-    test run, low-pass filtered at 20 Hz (99.85 % percentile); this is the model's peak,
+    test run, low-pass filtered at 20 Hz (99.85 % percentile; secondary: UIC 518's test
+    table as reproduced on gensys.se/course/UIC518_tests.html, not in ``shared/LIMITS.md``);
+    this is the model's peak,
     unfiltered, which for a short, fast dip includes the instantaneous jump of P where the
     dip begins (:func:`railnb.defect.contact_force`): conservative there.
 
@@ -1805,7 +1812,8 @@ def assess(wavelength, sagitta, speed, case=presets.CASE_STUDY, vehicle=None, *,
         notes.append(f"The wheel lifts off the rail from a sagitta of {allowed.lift_off * 1e3:.3g} mm on (this dip: "
                      f"{alpha * 1e3:.3g} mm): the linear model cannot follow the wheel in the air, so its contact "
                      "force beyond that is no prediction, and the defect fails on lift-off.")
-    notes.append("EN 14363 limits the contact force measured on a test run, filtered at 20 Hz (99.85 % percentile); "
+    notes.append("EN 14363 limits the contact force measured on a test run, filtered at 20 Hz (99.85 % percentile; "
+                 "secondary: UIC 518's test table as reproduced on gensys.se, not checked against the standard); "
                  "railnb compares the model's unfiltered peak over the whole passage, which for a short, fast dip "
                  "holds the instantaneous jump of P where the dip begins: conservative there.")
     d2 = float(d2_mean_to_peak(lam, alpha, order))
