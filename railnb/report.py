@@ -200,6 +200,8 @@ def calculation_note(assessment, path=None, *, figure=None, title="Is this defec
                       f"<td class='small'>{esc(source)}</td></tr>" for (source, status), name in seen.items())
     notes = "".join(f"<li>{esc(note)}</li>" for note in assessment.notes)
     allowed = assessment.allowable
+    # The headline's value carries the status of its criterion (it rests on EN 14363's limit: secondary).
+    governing = next(c.status for c in assessment.criteria if c.name == limits.ALLOWABLE)
     picture = (f"<h2>Chart</h2><img alt='allowable sagitta against wavelength' "
                f"src='data:image/png;base64,{_figure_png(figure)}'>" if figure is not None else "")
     now = _dt.datetime.now().astimezone().strftime("%Y-%m-%d %H:%M %Z")
@@ -211,8 +213,8 @@ def calculation_note(assessment, path=None, *, figure=None, title="Is this defec
 (the paper "Railway Vehicle Modelling on an Isolated Track Defect of a Cosine Form" and beyond it). {esc(now)}.</p>
 <p>{verdict}</p>
 <p>Allowable sagitta at this wavelength and speed: <b>{_number(allowed.sagitta, 'm')[0]} mm</b>, governed by
-<b>{esc(allowed.governed_by)}</b> (contact force reaches the limit at {_number(allowed.force_limited, 'm')[0]} mm;
-the wheel lifts off at {_number(allowed.lift_off, 'm')[0]} mm).</p>
+<b>{esc(allowed.governed_by)}</b> <span class='label'>({esc(limits.status_label(governing))})</span> (contact force
+reaches the limit at {_number(allowed.force_limited, 'm')[0]} mm; the wheel lifts off at {_number(allowed.lift_off, 'm')[0]} mm).</p>
 <h2>Results</h2>
 {verdict_table_html(assessment)}
 <h2>Inputs</h2>

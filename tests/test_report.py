@@ -52,6 +52,16 @@ def test_calculation_note_has_inputs_equations_sources_results_and_the_version(a
     assert "@media print" in page and "size: A4" in page
 
 
+def test_the_headline_allowable_sagitta_carries_its_status_label(assessment):
+    """The headline's value rests on EN 14363's limit (secondary): its label stands beside it."""
+    page = report.calculation_note(assessment)
+    headline = re.search(r"<p>Allowable sagitta at this wavelength and speed:(.*?)</p>", page, flags=re.S).group(1)
+    (criterion,) = [c for c in assessment.criteria if c.name == limits.ALLOWABLE]
+    assert criterion.status == "secondary"
+    assert html.escape(assessment.allowable.governed_by) in headline
+    assert html.escape(limits.status_label(criterion.status)) in headline
+
+
 def test_calculation_note_refuses_what_is_not_an_assessment():
     with pytest.raises(ValueError, match=r"assessment must be what railnb.limits.assess returns.*got dict"):
         report.calculation_note({"criteria": ()})
