@@ -223,7 +223,11 @@ def test_secondary_limits_carry_their_label_in_the_legend(dash):
     (legend,) = dash.fig.legends
     labels = [t.get_text() for t in legend.get_texts()]
     assert any("EN 13848-5" in t and "secondary: check against the standard" in t for t in labels)
-    assert any(t.startswith("allowable at the line speed") and "secondary" in t for t in labels)
+    assert any(t.startswith("allowable at the line speed") and "secondary: check against the standard" in t
+               for t in labels)
+    # the thin lines rest on EN 14363 as well: the first of them says so, for all
+    thin = [t for t in labels if t.startswith("allowable, V =")]
+    assert len(thin) == len(CHART_SPEEDS_KMH) and thin[0].endswith("(EN 14363, secondary)")
     assert any("FRA" in t and "(verified)" in t for t in labels)
 
 

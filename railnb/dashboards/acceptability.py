@@ -99,10 +99,12 @@ class AcceptabilityDashboard(Dashboard):
         ax.set_xscale("log")
         ax.set_yscale("log")
         colours = _speed_colours(len(CHART_SPEEDS_KMH))
-        self.speed_lines = [ax.plot([], [], lw=1.1, color=c, label=f"allowable, V = {v:.0f} km/h")[0]
-                            for v, c in zip(CHART_SPEEDS_KMH, colours)]
-        (self.line_speed,) = ax.plot([], [], color="k", lw=2.6, label="allowable at the line speed (EN 14363 "
-                                     "contact force, lift-off; secondary)")
+        # The thin lines rest on EN 14363 too: its status once, on the first (the legend stays narrow).
+        self.speed_lines = [ax.plot([], [], lw=1.1, color=c, label=f"allowable, V = {v:.0f} km/h"
+                                    + (" (EN 14363, secondary)" if j == 0 else ""))[0]
+                            for j, (v, c) in enumerate(zip(CHART_SPEEDS_KMH, colours))]
+        (self.line_speed,) = ax.plot([], [], color="k", lw=2.6, label="allowable at the line speed: EN 14363\n"
+                                     "contact force, lift-off (secondary: check against the standard)")
         (self.lift_line,) = ax.plot([], [], ":", color="k", lw=1.4, label="wheel lifts off, line speed (model)")
         (self.en_line,) = ax.plot([], [], "--", color="C3", lw=1.8,
                                   label="EN 13848-5 D1 IAL, line speed (secondary: check against the standard)")
