@@ -340,7 +340,7 @@ class ModelLadderDashboard(Dashboard):
         zeta_w = c / (2 * math.sqrt(k * t.rail_mass))
         rail = (t.E, t.J, t.rail_mass, k, c)
         w_static = winkler.deflection(0.0, 0.0, 1.0, *rail)
-        if self._winkler_cache[0] != zeta_w:  # the curves over V/c_cr depend on ζ alone
+        if self._winkler_cache[0] != zeta_w:  # the curves over V/c_cr depend on ζ_W alone
             under = winkler.deflection(0.0, WINKLER_SPEED_RATIO * c_cr, 1.0, *rail) / w_static
             self._winkler_cache = (zeta_w, (under, winkler.dynamic_amplification(WINKLER_SPEED_RATIO, zeta_w)))
         under, peak = self._winkler_cache[1]
@@ -518,7 +518,7 @@ class ModelLadderDashboard(Dashboard):
         ax, sa, wa = self.ax, self.sleeper_ax, self.winkler_ax
         # the dip's shape along the bottom of the top axes (not to scale), its ends below
         (self.dip_line,) = ax.plot([np.nan], [np.nan], color="0.55", lw=1.2,
-                                   transform=ax.get_xaxis_transform(), label="the dip η(s) (shape)")
+                                   transform=ax.get_xaxis_transform(), label="the dip η(x) (shape)")
         (self.dip_ends,) = sa.plot([np.nan], [np.nan], ":", color="0.55", lw=1.0,
                                    transform=sa.get_xaxis_transform())
         nan = np.full(2, np.nan)
@@ -533,7 +533,7 @@ class ModelLadderDashboard(Dashboard):
         (self.paper_track,) = ax.plot(nan, nan, "--", color="C0", lw=1.3,
                                       label="paper: force into the track Q + h·z + Γż")
         ax.set_ylabel("force [kN]")
-        ax.set_title("wheel–rail contact force", fontsize="medium")
+        ax.set_title("contact force Q + P and force into the track Q + F", fontsize="medium")
         ax.legend(loc="upper left", fontsize="x-small", framealpha=0.9, ncol=2)
         ax.tick_params(labelbottom=False)
 
@@ -550,7 +550,7 @@ class ModelLadderDashboard(Dashboard):
         v = WINKLER_SPEED_RATIO
         for zeta in WINKLER_FAMILY:
             wa.plot(v, winkler.dynamic_amplification(v, zeta), color="0.7", lw=0.9)
-            wa.annotate(f"ζ = {zeta:g}", (1.0, float(winkler.dynamic_amplification(1.0, zeta))),
+            wa.annotate(f"ζ_W = {zeta:g}", (1.0, float(winkler.dynamic_amplification(1.0, zeta))),
                         xytext=(4, 0), textcoords="offset points", fontsize="x-small", color="0.45",
                         va="center")
         # the sliders' speed range, as a bar along the bottom (a line: cheaper to blit than a patch)
@@ -665,7 +665,7 @@ class ModelLadderDashboard(Dashboard):
             ("Hertz k_H; k_H/h_TRACK", f"{fmt(units.n_per_m_to_kn_per_mm(w.contact_stiffness), 'kN/mm')}; "
                                        f"{fmt(w.contact_stiffness / one.h_track, '', 3)}"),
             ("c_cr (track critical speed)", f"{fmt(units.ms_to_kmh(st['critical_speed']), 'km/h')}"),
-            ("V/c_cr; Winkler ζ", f"{fmt(st['speed_ratio'], '', 3)}; {fmt(st['winkler_damping_ratio'], '', 3)}"),
+            ("V/c_cr; Winkler ζ_W", f"{fmt(st['speed_ratio'], '', 3)}; {fmt(st['winkler_damping_ratio'], '', 3)}"),
             ("Winkler w(0) at V / static", fmt(st["winkler_at_speed"], "", 5)),
             ("paper: peak P", fmt((float(np.max(st["contact"])) - st["load"]) / 1e3, "kN")),
         ]
