@@ -344,8 +344,10 @@ def jenkins_p1(P0, dip_angle, speed, m_unsprung, m_rail, k_contact):
     Notes
     -----
     P1 is the peak of the wheel and the effective rail mass bouncing on the contact
-    spring, at a few hundred Hz to over 1 kHz; railnb's model, with no contact
-    spring, has nothing to compare it with, so the notebook does not plot it. The
+    spring, at a few hundred Hz to over 1 kHz. The paper's model, with no contact
+    spring, has nothing to compare it with; the beam model (:mod:`railnb.interaction`)
+    shows P1 as its first contact-force peak, within 0.5 ms of the kink (notebook 09),
+    but is not compared with this formula, for want of a sourced m_e. The
     formula is quoted from memory of its common form and **could not be confirmed**
     against Jenkins et al. [4] or a secondary source here; no typical m_e or K_H is
     given for the same reason. It is the undamped first peak of M_u and m_e coupled

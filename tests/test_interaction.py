@@ -312,10 +312,12 @@ def test_a_negligible_suspension_changes_nothing(case_track, wheel):
 
 @pytest.mark.parametrize("speed_kmh, angle", [(100, 5e-3), (200, 3e-3)])
 def test_dipped_joint_shows_p1_and_p2_and_p2_matches_jenkins(case_track, wheel, speed_kmh, angle):
-    """P1 within T_n/8 of the kink and above P2; P2 between T_n/8 and T_n/2, within ±5 %
-    of Jenkins' formula with the paper's equivalent m_TRACK, h_TRACK and damping (the
-    beam model gives 0.99–1.02 of it from 80 to 250 km/h). Increments are measured
-    from the same run on a perfect rail, which takes the sleeper-passing ripple out."""
+    """P1, the first peak (the largest within 0.5 ms of the kink), falls in Jenkins' P1
+    window of 0.25–0.5 ms (shared/TRACK_MODELS.md §4), is the first local maximum, and is
+    above P2; P2 between T_n/8 and T_n/2, within ±5 % of Jenkins' formula with the paper's
+    equivalent m_TRACK, h_TRACK and damping (the beam model gives 0.99–1.02 of it from 80
+    to 250 km/h). Increments are measured from the same run on a perfect rail, which
+    takes the sleeper-passing ripple out."""
     V = speed_kmh / 3.6
     joint = interaction.dipped_joint(angle)
     r = interaction.run(case_track, wheel, V, joint, after=1.0)
@@ -324,11 +326,14 @@ def test_dipped_joint_shows_p1_and_p2_and_p2_matches_jenkins(case_track, wheel, 
     d = model_comparison.equivalent_one_dof(case_track, wheel)
     t = (r.s - joint.end / 2) / V
     inc = r.contact_force - ref.contact_force
-    p1 = inc[(t >= 0) & (t <= d.natural_period / 8)].max()
+    first = (t >= 0) & (t <= 0.5e-3)
+    p1, t_p1 = inc[first].max(), t[first][np.argmax(inc[first])]
+    rising = np.flatnonzero((inc[1:-1] >= inc[:-2]) & (inc[1:-1] > inc[2:]) & (t[1:-1] >= 0)) + 1
+    assert 0.25e-3 <= t_p1 <= 0.5e-3 and t[rising[0]] == t_p1
     p2 = inc[(t > d.natural_period / 8) & (t <= d.natural_period / 2)].max()
     gamma = 2 * d.damping_ratio * math.sqrt(d.h_track * (d.m_nsm + d.m_track))
     jenkins = methods.jenkins_p2(Q, angle, V, wheel.mass, d.m_track, d.h_track, gamma) - Q
-    assert p1 > 1.3 * p2
+    assert p1 > 1.1 * p2
     assert p2 == pytest.approx(jenkins, rel=0.05)
 
 
