@@ -99,11 +99,26 @@ __all__ = [
     "run",
     "moving_load",
     "UIC60_MASS",
+    "PAD_LOSS_FACTOR",
+    "PAD_DAMPING_FREQUENCY",
+    "FOUNDATION_LOSS_FACTOR",
+    "FOUNDATION_DAMPING_FREQUENCY",
 ]
 
 #: Mass of a UIC60 (60E1) rail per metre, from :data:`railnb.presets.RAILS` (the paper
 #: prints none). [kg/m]
 UIC60_MASS = _presets.RAILS["60E1"].mass.value
+
+#: Loss factor η_p of the rail pad in :meth:`DiscreteTrack.from_case`'s illustrative
+#: damping, c_p = η_p k_p/(2π f_p): the pad's loss factor of [5]. [-]
+PAD_LOSS_FACTOR = 0.25
+#: The frequency f_p at which the pad's damping matches its loss factor. [Hz]
+PAD_DAMPING_FREQUENCY = 300.0
+#: Loss factor η_b of the foundation (ballast and subgrade), c_b = η_b k_b/(2π f_b):
+#: the ballast's loss factor of [5]. [-]
+FOUNDATION_LOSS_FACTOR = 1.0
+#: The frequency f_b at which the foundation's damping matches its loss factor. [Hz]
+FOUNDATION_DAMPING_FREQUENCY = 100.0
 
 _MIN_PER_PERIOD = 10  # steps per pinned–pinned and per contact period: refused below
 _DEFAULT_PER_PERIOD = 20
@@ -239,7 +254,8 @@ class DiscreteTrack:
           the preset sleeper for a :func:`railnb.presets.build_case` case;
         * damping (illustrative, the paper has none): c_p = η_p k_p/ω_p with the pad
           loss factor η_p = 0.25 at 300 Hz, c_b = η_b k_b/ω_b with η_b = 1 at 100 Hz,
-          the loss factors of [5] (30 and 56 kN·s/m for the case study).
+          the loss factors of [5] (30 and 56 kN·s/m for the case study;
+          :data:`PAD_LOSS_FACTOR`, :data:`FOUNDATION_LOSS_FACTOR` and their frequencies).
 
         Parameters
         ----------
@@ -279,8 +295,11 @@ class DiscreteTrack:
             raise ValueError(
                 f"rail_mass [kg/m] must be below the case's m0 = {case.m0:.4g} kg/m for the "
                 f"sleeper mass (m0 - rail_mass)·spacing to be positive; got {rail_mass!r}.")
-        cp = 0.25 * kp / (2 * np.pi * 300.0) if pad_damping is None else pad_damping
-        cb = 1.0 * kb / (2 * np.pi * 100.0) if foundation_damping is None else foundation_damping
+        if pad_damping is None:
+            pad_damping = PAD_LOSS_FACTOR * kp / (2 * np.pi * PAD_DAMPING_FREQUENCY)
+        if foundation_damping is None:
+            foundation_damping = FOUNDATION_LOSS_FACTOR * kb / (2 * np.pi * FOUNDATION_DAMPING_FREQUENCY)
+        cp, cb = pad_damping, foundation_damping
         return cls(case.E, case.J, rail_mass, case.spacing, kp, cp, ms, kb, cb, **options)
 
     def replace(self, **changes):
