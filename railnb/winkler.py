@@ -17,12 +17,12 @@ whose solutions e^{sr} have the characteristic quartic
 EJ s⁴ + mV² s² − cV s + k = 0. Scaled by Zimmermann's wavenumber
 β = (k/(4EJ))^(1/4) (ξ = βr, s = βσ) it depends on two numbers only:
 
-.. math:: \\sigma^4 + 4v^2\\sigma^2 - 8\\zeta v\\,\\sigma + 4 = 0, \\qquad
+.. math:: \\sigma^4 + 4v^2\\sigma^2 - 8\\zeta_W v\\,\\sigma + 4 = 0, \\qquad
           v = \\frac{V}{c_{cr}}\\ (\\text{Frýba's}\\ \\alpha), \\quad
           c_{cr} = \\left(\\frac{4 k E J}{m^2}\\right)^{1/4}, \\quad
-          \\zeta = \\frac{c}{2\\sqrt{k m}},
+          \\zeta_W = \\frac{c}{2\\sqrt{k m}},
 
-and w = w_st · u(ξ; v, ζ) with the static deflection under the load
+and w = w_st · u(ξ; v, ζ_W) with the static deflection under the load
 w_st = P/(8EJβ³) = Pβ/(2k) (:func:`deflection` gives the closed form of u).
 c_cr is the **track critical speed** (:func:`critical_speed`): the speed of the
 slowest bending wave the rail on its foundation can carry. It is not the defect
@@ -44,7 +44,7 @@ The quartic has no cubic term, so it splits exactly into the two roots that deca
 ahead (Re σ < 0) and the two that decay behind (Re σ > 0):
 (σ² + √U σ + q₊)(σ² − √U σ + q₋). U ≥ 0 and D = U − 4(1 − v²) ≥ 0 solve
 
-.. math:: U\\, D\\, (D + 8) = 64\\, \\zeta^2 v^2,
+.. math:: U\\, D\\, (D + 8) = 64\\, \\zeta_W^2 v^2,
 
 a cubic with positive coefficients in the smaller of U and D, solved by Newton's
 method from above (monotone, to a few ulps); then t = √(D(D + 8)),
@@ -60,8 +60,8 @@ ahead, the first one behind and ξ = 0 are the only candidates.
 Accuracy, against references in extended precision (``tests/test_winkler.py``: a
 residue sum over polished roots, and near the double root a contour integral): the
 dimensionless shape and :func:`dynamic_amplification` to 2e-15 of the peak value
-for random v ≤ 3 and 10⁻³ ≤ ζ ≤ 0.5, through the double root behind (ζ up to 6),
-and at 1 − v = 1.5e-8, undamped or with ζ = 1e-8; the undamped amplification to
+for random v ≤ 3 and 10⁻³ ≤ ζ_W ≤ 0.5, through the double root behind (ζ_W up to 6),
+and at 1 − v = 1.5e-8, undamped or with ζ_W = 1e-8; the undamped amplification to
 4e-16 up to 1 − v = 1e-12. :func:`deflection` computes v from dimensional inputs,
 and near c_cr undamped the problem itself amplifies the rounding of that quotient:
 its relative error there stays below 2e-16/|1 − v²| (1e-10 at V = 0.999999 c_cr),
@@ -94,7 +94,7 @@ __all__ = [
     "peak_position",
 ]
 
-#: Largest speed ratio V/c_cr and damping ratio ζ accepted: far beyond any track,
+#: Largest speed ratio V/c_cr and damping ratio ζ_W accepted: far beyond any track,
 #: and far below where the arithmetic of the closed form could overflow.
 _MAX_RATIO = 1e6
 
@@ -190,7 +190,7 @@ def deflection(r, speed, load, E, J, rail_mass, foundation_modulus, foundation_d
         Foundation stiffness per metre of rail, k (ρ/ℓ for discrete supports). [N/m²]
     foundation_damping : array_like, optional
         Foundation viscous damping per metre of rail, c; damping ratio
-        ζ = c/(2√(km)). Default 0. [N·s/m²]
+        ζ_W = c/(2√(km)). Default 0. [N·s/m²]
 
     Returns
     -------
@@ -227,7 +227,7 @@ def deflection(r, speed, load, E, J, rail_mass, foundation_modulus, foundation_d
     1.317
     >>> round(deflection(0.0, 300 / 3.6, c.Q, *rail) * 1e3, 3)
     1.325
-    >>> damping = 0.05 * 2 * np.sqrt(rail[3] * 60.21)  # ζ = 5 %
+    >>> damping = 0.05 * 2 * np.sqrt(rail[3] * 60.21)  # ζ_W = 5 %
     >>> v_cr = critical_speed(*rail)
     >>> round(deflection(0.0, v_cr, c.Q, *rail, damping) * 1e3, 2)
     3.43
@@ -252,7 +252,7 @@ def deflection(r, speed, load, E, J, rail_mass, foundation_modulus, foundation_d
     _refuse(zeta > _MAX_RATIO, "foundation_damping", "N*s/m^2", c,
             f"at most {_MAX_RATIO:g} times the critical damping 2*sqrt(k*m) = {{ref:.6g}} N*s/m^2",
             2.0 * np.sqrt(k * m))
-    gamma = c * speed * beta / (2.0 * k)  # ζv = cVβ/(2k)
+    gamma = c * speed * beta / (2.0 * k)  # ζ_Wv = cVβ/(2k)
     roots = _factor(4.0 * (1.0 - alpha2), gamma)
     _refuse(roots.den == 0.0, "speed", "m/s", speed,
             "different from the track critical speed c_cr = {ref!r} m/s when "
@@ -265,19 +265,19 @@ def deflection(r, speed, load, E, J, rail_mass, foundation_modulus, foundation_d
 def dynamic_amplification(speed_ratio, damping_ratio):
     """The largest deflection of the rail under a moving load, over the static one.
 
-    .. math:: A(v, \\zeta) = \\frac{\\max_r |w(r)|}{w_{st}}
-              = \\max_\\xi |u(\\xi; v, \\zeta)|, \\qquad
-              v = \\frac{V}{c_{cr}}\\ (\\text{Frýba's}\\ \\alpha), \\quad \\zeta = \\frac{c}{2\\sqrt{k m}}
+    .. math:: A(v, \\zeta_W) = \\frac{\\max_r |w(r)|}{w_{st}}
+              = \\max_\\xi |u(\\xi; v, \\zeta_W)|, \\qquad
+              v = \\frac{V}{c_{cr}}\\ (\\text{Frýba's}\\ \\alpha), \\quad \\zeta_W = \\frac{c}{2\\sqrt{k m}}
 
     Why two numbers suffice: put ξ = βr and w = w_st u(ξ), with β = (k/(4EJ))^(1/4)
     and w_st = Pβ/(2k), into EJ w'''' + mV² w'' − cV w' + k w = P δ(r). Then
     d/dr = β d/dξ and δ(r) = β δ(ξ). Divide by k w_st/4 = Pβ/8 and use
     EJβ⁴ = k/4, mV²β²/k = mV²/(2√(kEJ)) = V²/c_cr² = v² and, since c_cr β = √(k/m),
-    cVβ/k = 2 · c/(2√(km)) · Vβ√(m/k) = 2ζv:
+    cVβ/k = 2 · c/(2√(km)) · Vβ√(m/k) = 2ζ_Wv:
 
-    .. math:: u'''' + 4v^2 u'' - 8\\zeta v\\, u' + 4u = 8\\, \\delta(\\xi).
+    .. math:: u'''' + 4v^2 u'' - 8\\zeta_W v\\, u' + 4u = 8\\, \\delta(\\xi).
 
-    E, J, m, k, c and P enter u only through v and ζ, so A does too.
+    E, J, m, k, c and P enter u only through v and ζ_W, so A does too.
 
     Parameters
     ----------
@@ -285,7 +285,7 @@ def dynamic_amplification(speed_ratio, damping_ratio):
         v = V/c_cr, the speed over the track critical speed (:func:`critical_speed`),
         in [0, 10⁶]. [-]
     damping_ratio : array_like
-        ζ = c/(2√(km)), the foundation's damping ratio, in [0, 10⁶]. [-]
+        ζ_W = c/(2√(km)), the foundation's damping ratio, in [0, 10⁶]. [-]
 
     Returns
     -------
@@ -295,16 +295,16 @@ def dynamic_amplification(speed_ratio, damping_ratio):
     Raises
     ------
     ValueError
-        For ratios out of range, and for v = 1 with ζ = 0 (unbounded).
+        For ratios out of range, and for v = 1 with ζ_W = 0 (unbounded).
 
     Notes
     -----
     Undamped below c_cr, A = 1/√(1 − v²), reached under the load; undamped above,
     A is the amplitude of the long wave behind the load,
     2 / (√(v⁴ − 1) √(2v² − 2√(v⁴ − 1))), which falls like 2/v. With damping the
-    peak is finite at every speed, falls as ζ grows and lags behind the load
-    (:func:`peak_position`); at v = 1, A ≈ 2^(−1/4) ζ^(−1/2) as ζ → 0, and the
-    deflection under the load ≈ 8^(−1/4) ζ^(−1/2) w_st. Exact, not read off a grid
+    peak is finite at every speed, falls as ζ_W grows and lags behind the load
+    (:func:`peak_position`); at v = 1, A ≈ 2^(−1/4) ζ_W^(−1/2) as ζ_W → 0, and the
+    deflection under the load ≈ 8^(−1/4) ζ_W^(−1/2) w_st. Exact, not read off a grid
     (module docstring).
 
     Examples
@@ -324,7 +324,7 @@ def dynamic_amplification(speed_ratio, damping_ratio):
 def peak_position(speed_ratio, damping_ratio):
     """Where the rail deflects most under a moving load, relative to the load.
 
-    .. math:: \\xi^* = \\beta\\, r^* = \\arg\\max_\\xi |u(\\xi; v, \\zeta)|, \\qquad
+    .. math:: \\xi^* = \\beta\\, r^* = \\arg\\max_\\xi |u(\\xi; v, \\zeta_W)|, \\qquad
               \\beta = \\left(\\frac{k}{4 E J}\\right)^{1/4}
 
     Parameters
@@ -332,7 +332,7 @@ def peak_position(speed_ratio, damping_ratio):
     speed_ratio : array_like
         v = V/c_cr, in [0, 10⁶]. [-]
     damping_ratio : array_like
-        ζ = c/(2√(km)), in [0, 10⁶]. [-]
+        ζ_W = c/(2√(km)), in [0, 10⁶]. [-]
 
     Returns
     -------
@@ -345,7 +345,7 @@ def peak_position(speed_ratio, damping_ratio):
     -----
     0 at V = 0 and undamped below c_cr (the peak is under the load). With damping
     the peak lags behind the load; below c_cr it moves further behind as the
-    damping grows (for ζ up to about 5). At c_cr it stays behind as ζ → 0, tending
+    damping grows (for ζ_W up to about 5). At c_cr it stays behind as ζ_W → 0, tending
     to −π/(4√2) = −0.555. Undamped above c_cr every crest of the wave behind is a
     maximum; this is the nearest, −π/(2√q₋) (module docstring).
 
@@ -399,7 +399,7 @@ def _factor(e, gamma):
     """Split σ⁴ + 4v²σ² − 8γσ + 4 into its decaying-ahead and decaying-behind pairs.
 
     ``e`` = 4(1 − v²) (signed; the caller computes it without cancellation),
-    ``gamma`` = ζv ≥ 0. U and D = U − e solve U D (D + 8) = 64γ² with U, D ≥ 0. The
+    ``gamma`` = ζ_Wv ≥ 0. U and D = U − e solve U D (D + 8) = 64γ² with U, D ≥ 0. The
     smaller of the two, x, solves x (x + |e|)(x + |e| + 8 [e < 0]) = 64γ², a cubic
     with positive coefficients: Newton's method from an upper bound decreases
     monotonically onto the root, and the residual's only cancellation is the final
@@ -462,7 +462,7 @@ def _shape(xi, alpha2, roots):
 
 
 def _peak(alpha, zeta):
-    """(max |u|, ξ at the max) for speed ratio v and damping ratio ζ.
+    """(max |u|, ξ at the max) for speed ratio v and damping ratio ζ_W.
 
     On each side u = e^{−as}[X sinh(δs)/δ + Y cosh(δs)]; u' vanishes where
     A cosh(δs) + B sinh(δs)/δ = 0 with A = X − aY, B = Yδ² − aX. Ahead, A = −t and

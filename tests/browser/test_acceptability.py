@@ -71,7 +71,7 @@ def test_a_slider_move_updates_the_verdict_table(page, voila_server):
     assert after != before, "the verdict table did not follow the slider"
     assert "fail" in after, after
     assert "not acceptable" in live.inner_text()
-    table.screenshot(path=str(artifact_path("voila-acceptability-verdicts-after-drag.png")))
+    live.screenshot(path=str(artifact_path("voila-acceptability-verdicts-after-drag.png")))  # the table in it is new
 
     # a drop-down: another vehicle, another verdict
     vehicle = page.locator(".widget-dropdown").filter(has_text="vehicle").first.locator("select")
