@@ -3,7 +3,6 @@
     python -m benchmarks.run                    # the full suite: headless and in the browser
     python -m benchmarks.run --quick            # tiny sizes: a smoke run
     python -m benchmarks.run --only passage dashboards:passage browser:03
-    python -m benchmarks.run --only browser browser:public-mpl   # also with RAILNB_PUBLIC_MPL=1
     python -m benchmarks.run --profile design_map   # pyinstrument (or cProfile) of one path
     python -m benchmarks.run --render benchmarks/results/browser   # latest.md again from .json
 

@@ -136,26 +136,6 @@ def test_move_values_change_every_time():
             previous = v
 
 
-def test_private_api_benchmark_runs_both_paths_to_the_same_frames(tmp_path):
-    """``python -m benchmarks.mpl_private``, tiny: both paths timed on every move, and their
-    frames equal (the guard's public path draws what the private one draws)."""
-    from benchmarks import mpl_private
-    from railnb.dashboards import _mpl_compat as compat
-
-    before = compat.PRIVATE_API
-    results = mpl_private.run(select=["conclusions"], moves=2)
-    assert compat.PRIVATE_API is before  # set back after the run
-    (entry,) = results["dashboards"].values()
-    s = entry["summary"]
-    assert s["moves"] == sum(len(c["kinds"]) for c in entry["controls"].values()) > 0
-    assert s["frames_differ"] == 0
-    assert s["redrawn_moves"] > 0 and s["redrawn"]["public"]["runs"] == s["redrawn_moves"]
-    for c in entry["controls"].values():
-        assert len(c["private_s"]) == len(c["public_s"]) == len(c["kinds"])
-    text = mpl_private.markdown(results)
-    assert "`conclusions.ConclusionsDashboard`" in text and "| frames differ |" in text
-
-
 def test_render_writes_the_same_report_again(report):
     """``--render``: latest.md again from latest.json, measuring nothing, the same text."""
     _, out = report

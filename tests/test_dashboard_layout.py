@@ -123,13 +123,9 @@ def _pixels(canvas):
 
 
 def _full_draw(any_dashboard):
-    """The reference: a full draw with every legend and text drawn afresh."""
+    """The reference: a full draw with every legend drawn afresh."""
     any_dashboard._legend_cache.clear()
-    any_dashboard.text_cache.enabled = False
-    try:
-        any_dashboard.fig.canvas.draw()
-    finally:
-        any_dashboard.text_cache.enabled = True
+    any_dashboard.fig.canvas.draw()
     return _pixels(any_dashboard.fig.canvas)
 
 

@@ -152,48 +152,32 @@ def test_export_round_trip(dashboard, tmp_path):
 def test_blit_shows_exactly_what_a_full_draw_shows(any_dashboard):
     """Slider moves are blitted, or redraw only the axes whose limits changed (all of the
     figure when they all did); either way the pixels must equal a full redraw with every
-    legend and every text drawn afresh by Matplotlib (no pixels reused)."""
-    from railnb.dashboards._mpl_compat import PRIVATE_API
-
-    expected = _moves_show_full_draws(any_dashboard)
-    if PRIVATE_API and expected["axes"] + expected["full"]:  # drawn again: some texts reused
-        assert any_dashboard.text_cache.hits > 0, "no text was reused"
-
-
-@pytest.fixture
-def without_private_matplotlib(monkeypatch):
-    """A Matplotlib without the private API railnb may use: the private names that the
-    guard reads are renamed (as by a Matplotlib that renamed them; deleting them would
-    break Matplotlib itself), and Agg's draw_text takes other arguments than Text.draw
-    passes today."""
-    from matplotlib.backends.backend_agg import RendererAgg
-
-    from railnb.dashboards import _mpl_compat as compat
-
-    monkeypatch.setattr(compat, "NAMES", {what: f"_gone{name}" for what, name in compat.NAMES.items()})
-    draw_text = RendererAgg.draw_text
-
-    def another_draw_text(self, *args, **kwargs):
-        return draw_text(self, *args, **kwargs)
-
-    monkeypatch.setattr(RendererAgg, "draw_text", another_draw_text)
-
-
-def test_without_private_matplotlib_api_the_frames_are_the_same(without_private_matplotlib, any_dashboard):
-    """The guard's public path (texts drawn by Matplotlib, extents by get_tightbbox) gives
-    the same frames: every move equal to a full draw, blits and partial redraws alike.
-    (The dashboard is built after the fixture before it, which pytest sets up first: were
-    it not, the text cache would be installed and the first assertion below would fail.)"""
-    from railnb.dashboards._extents import composable
-
+    legend drawn afresh."""
     _moves_show_full_draws(any_dashboard)
-    assert any_dashboard.text_cache.hits == any_dashboard.text_cache.misses == 0  # not installed
-    assert not any(composable(ax) for ax in any_dashboard.fig.axes)
+
+
+def test_an_animated_image_in_a_full_draw():
+    """Whether a full draw paints an animated image is what the dashboards assume of the
+    running Matplotlib (before 3.11 it did)."""
+    from railnb.dashboards._base import _drawn_although_animated
+
+    fig, ax = plt.subplots(figsize=(4.0, 3.0))
+    image = ax.imshow(np.zeros((4, 4)), cmap="gray", vmin=0.0, vmax=1.0, aspect="auto")
+    image.set_animated(True)
+    fig.canvas.draw()
+    pixels = np.asarray(fig.canvas.buffer_rgba())
+    x0, y0, x1, y1 = ax.get_window_extent().extents
+    middle = pixels[pixels.shape[0] - int((y0 + y1) / 2), int((x0 + x1) / 2), :3]
+    drawn = bool((middle < 10).all())  # black: the image; white: the axes behind it
+    assert drawn or (middle > 245).all()
+    assert _drawn_although_animated(image) == drawn
+    assert not _drawn_although_animated(ax.plot([0, 1])[0])
+    plt.close(fig)
 
 
 def _moves_show_full_draws(dashboard):
     """Move every control (three steps, both ends, back) and check each frame against a full
-    draw with nothing reused; returns how many were blitted, drawn by axes, drawn whole."""
+    draw with no legend reused; returns how many were blitted, drawn by axes, drawn whole."""
     canvas = dashboard.fig.canvas
     canvas.draw()
     expected = {"blit": 0, "axes": 0, "full": 0}
@@ -214,11 +198,7 @@ def _moves_show_full_draws(dashboard):
             expected[kind] += moved
             shown = np.asarray(canvas.buffer_rgba()).copy()
             dashboard._legend_cache.clear()
-            dashboard.text_cache.enabled = False
-            try:
-                canvas.draw()
-            finally:
-                dashboard.text_cache.enabled = True
+            canvas.draw()
             np.testing.assert_array_equal(shown, np.asarray(canvas.buffer_rgba()),
                                           err_msg=f"{type(dashboard).__name__}.{name} = {value}")
     assert expected["blit"] > 0, "no slider move was blitted"

@@ -9,8 +9,7 @@ else, so a slider move costs a few lines, not the axes, ticks and legend. When a
 update changes axis limits (detected automatically), only the axes whose limits
 changed are drawn again, into their own part of the background (the rest of it is
 kept), and a legend is drawn again only when what lies under it changed. Where an axes
-draws comes from cached parts (:mod:`._extents`), and a text drawn again at the same place
-over the same pixels is pasted, not rendered (:mod:`._textcache`).
+draws is Matplotlib's ``Axes.get_tightbbox``, cached by the limits (:mod:`._extents`).
 :meth:`Dashboard.fit_limits` rescales an axis only when the data leave it or shrink
 well inside it, so that most moves keep the limits and blit. Tests drive it headless with
 :meth:`Dashboard.set` and read the artists back; in JupyterLab (``%matplotlib
@@ -31,20 +30,26 @@ from contextlib import contextmanager
 from functools import cached_property, partial
 
 import ipywidgets as widgets
+import matplotlib
 import matplotlib.pyplot as plt
 import numpy as np
 from matplotlib.axes import Axes
+from matplotlib.image import AxesImage
 from matplotlib.transforms import Bbox
 
-from . import _mpl_compat as compat
 from ._extents import AxesExtents
-from ._textcache import TextCache
 
 __all__ = ["slider", "choice", "Dashboard"]
 
 # The label's width is set by the dashboard's style sheet (the widest label of the
 # dashboard, measured in the browser); "initial" (its text's width) where that is missing.
 _STYLE = {"description_width": "initial"}
+
+
+def _drawn_although_animated(artist) -> bool:
+    """Whether a full draw draws ``artist`` even when it is animated: an ``AxesImage`` before
+    Matplotlib 3.11 (``Axes.draw`` kept animated images in its list)."""
+    return tuple(matplotlib.__version_info__[:2]) < (3, 11) and isinstance(artist, AxesImage)
 
 
 def slider(description, value, low, high, step, fmt=".3g", *, integer=False, tooltip=""):
@@ -146,7 +151,7 @@ class Dashboard:
         # artists, or in a savefig (which draws every artist in z-order).
         self._drawing_animated = False
         for artist in self._animated:
-            if compat.drawn_although_animated(artist):
+            if _drawn_although_animated(artist):
                 artist.draw = partial(self._draw_unless_background, artist)
         for legend in self._legends:
             legend.get_frame().set_alpha(1.0)
@@ -154,9 +159,6 @@ class Dashboard:
         self._legend_cache = {}  # legend -> (its state, the pixels under it, its pixels)
         self._background = None
         self._extents = AxesExtents()  # where each axes draws, by its limits
-        #: The pixels of texts drawn again at the same place over the same pixels, reused.
-        self.text_cache = TextCache()
-        self._install_text_cache()
         self.fig.canvas.mpl_connect("draw_event", self._on_draw)
         self._configure_canvas()
         self._first_fit = True  # the first update fits the axes tightly, without headroom
@@ -260,8 +262,8 @@ class Dashboard:
         labels included) is repainted exactly as a full draw would paint it: the figure
         patch, then every static artist that reaches into the region, in the figure's
         order. The rest of the saved background is kept. The extents come from
-        ``get_tightbbox``, which covers every pixel an axes draws, cached in parts by the
-        axes' limits (:meth:`_extent`). An axes with a fixed aspect (its position would
+        ``get_tightbbox``, which covers every pixel an axes draws, cached by the axes'
+        limits (:meth:`_extent`). An axes with a fixed aspect (its position would
         depend on its limits) gets a full draw instead.
         """
         if len(changed) == len(self.fig.axes):  # nothing to keep: a full draw is as cheap
@@ -269,7 +271,7 @@ class Dashboard:
         if any(ax.get_aspect() != "auto" for ax in changed):
             return False
         canvas = self.fig.canvas
-        renderer = self._install_text_cache()
+        renderer = canvas.get_renderer()
         extents = {ax: self._extent(ax, (ax.get_xlim(), ax.get_ylim()), renderer) for ax in self.fig.axes}
         before = {ax: self._extent(ax, limits, renderer) for ax, limits in changed.items()}
         regions = []
@@ -308,18 +310,9 @@ class Dashboard:
                 self._extent(ax, (ax.get_xlim(), ax.get_ylim()), renderer)
 
     def _extent(self, ax, limits, renderer):
-        """Where ``ax`` draws with ``limits`` ((xlim, ylim)): its ``get_tightbbox``, in parts
-        cached by what they depend on (:mod:`._extents`)."""
+        """Where ``ax`` draws with ``limits`` ((xlim, ylim)): its ``get_tightbbox``, cached
+        by the limits of every axes (:mod:`._extents`)."""
         return self._extents.get(ax, limits, renderer, self._canvas_size())
-
-    def _install_text_cache(self):
-        """The canvas's renderer, its texts cached (:mod:`._textcache`); None without one."""
-        get = getattr(self.fig.canvas, "get_renderer", None)
-        if get is None:
-            return None
-        renderer = get()
-        self.text_cache.install(renderer)
-        return renderer
 
     def _canvas_size(self):
         return tuple(self.fig.bbox.bounds)
@@ -332,8 +325,6 @@ class Dashboard:
         # a savefig at another dpi or format, nor one at the screen's dpi (which may draw a
         # transparent or another face colour on the canvas's own renderer).
         own = renderer is getattr(canvas, "renderer", None) and not canvas.is_saving()
-        if own:
-            self.text_cache.install(renderer)  # a resized canvas has a new renderer
         if not self._animated:
             return
         if not own:  # a savefig: Matplotlib drew the axes' animated artists, not the figure's
