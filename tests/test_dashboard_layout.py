@@ -137,12 +137,12 @@ def test_fit_figure_keeps_proportions_within_bounds():
     slack = Dashboard.SLACK
     r = h0 / w0
     assert d.fit_figure(824) == pytest.approx((800.0, 800.0 * r))  # the room less the slack
-    assert d.fig.get_size_inches() == pytest.approx((8.0, 8.0 * r))
+    assert d.fig.get_size_inches() == pytest.approx((8.0, 8.0 * r), abs=1e-4)
     assert d.fit_figure(5000) == pytest.approx((w0, h0))  # never wider than designed
     assert d.fit_figure(1100) == pytest.approx((w0, h0))  # designed width, if it fits
     assert d.fit_figure(10) == pytest.approx((550.0, 550.0 * r))  # never narrower than MIN_SCALE
     d.figure_fit.width = 990 + slack  # what the browser reports
-    assert d.fig.get_size_inches() == pytest.approx((9.9, 9.9 * r))
+    assert d.fig.get_size_inches() == pytest.approx((9.9, 9.9 * r), abs=1e-4)
     assert d.figure_fit.fitted == 990 + slack  # and what the browser is told back
     plt.close(d.fig)
 

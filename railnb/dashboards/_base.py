@@ -445,7 +445,7 @@ class Dashboard:
         """The figure's size in CSS pixels: (width, height)."""
         ratio = getattr(self.fig.canvas, "device_pixel_ratio", 1.0) or 1.0
         width, height = self.fig.get_size_inches() * self.fig.dpi / ratio
-        return float(width), float(height)
+        return round(float(width), 2), round(float(height), 2)  # whole pixels, less fit_figure's hair
 
     def fit_figure(self, width):
         """Fit the figure to a room ``width`` CSS pixels wide (the room it has on the page),
@@ -469,7 +469,9 @@ class Dashboard:
             if fits and (abs(old[0] - new[0]) < 1 or (old[0] < design_w - 0.5 and room - old[0] <= 2 * self.SLACK)):
                 return old
             ratio = getattr(self.fig.canvas, "device_pixel_ratio", 1.0) or 1.0
-            self.fig.set_size_inches(new[0] * ratio / self.fig.dpi, new[1] * ratio / self.fig.dpi,
+            # a hair over the whole pixels: inches × dpi must not fall a rounding error short
+            # of them (Matplotlib 3.8's Agg canvas truncates its size, later ones round it)
+            self.fig.set_size_inches((new[0] * ratio + 1e-3) / self.fig.dpi, (new[1] * ratio + 1e-3) / self.fig.dpi,
                                      forward=True)
             self.layout()
             self._warm_extents()
