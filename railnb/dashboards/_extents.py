@@ -3,7 +3,8 @@
 A dashboard that redraws one axes of several (its limits changed) repaints the region the
 axes covered before and covers now, ticks and labels included, and every neighbour that
 reaches into it (:meth:`railnb.dashboards._base.Dashboard._redraw_axes`). Matplotlib's
-``Axes.get_tightbbox`` gives that region. It lays out the axes' ticks and labels each time,
+``Axes.get_tightbbox`` gives that region (with the whole of the axis labels, which it cuts to
+the axes' length before Matplotlib 3.11). It lays out the axes' ticks and labels each time,
 so :class:`AxesExtents` keeps it by the axes' limits, its place (the canvas size, its
 position in the figure) and the limits of every other axes of the figure: labels aligned
 with another axes' (``Figure.align_ylabels``) move with that axes' tick labels.
@@ -11,7 +12,19 @@ with another axes' (``Figure.align_ylabels``) move with that axes' tick labels.
 
 from __future__ import annotations
 
+from matplotlib.transforms import Bbox
+
 __all__ = ["AxesExtents"]
+
+
+def _extent(ax, renderer):
+    """``ax.get_tightbbox``, and the whole of its axis labels: before Matplotlib 3.11 a label
+    longer than its axes counts only as far as the axes reaches, though all of it is drawn."""
+    boxes = [ax.get_tightbbox(renderer)]
+    for label in (ax.xaxis.label, ax.yaxis.label):
+        if label.get_visible() and label.get_text():
+            boxes.append(label.get_window_extent(renderer))
+    return Bbox.union(boxes)
 
 
 class AxesExtents:
@@ -39,7 +52,7 @@ class AxesExtents:
                 ax.set_xlim(limits[0], emit=False, auto=None)
                 ax.set_ylim(limits[1], emit=False, auto=None)
             try:
-                cache[key] = ax.get_tightbbox(renderer)
+                cache[key] = _extent(ax, renderer)
             finally:
                 if limits != now:
                     ax.set_xlim(now[0], emit=False, auto=None)
