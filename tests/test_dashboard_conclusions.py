@@ -1,7 +1,6 @@
 """Notebook 05's dashboard, headless: three tracks that differ in their bed layers, both forces and
 the track's acceleration against speed, each line railnb's physics."""
 
-import re
 
 import matplotlib.pyplot as plt
 import numpy as np
@@ -26,10 +25,6 @@ def d():
     yield dash
     plt.close(dash.fig)
 
-
-def readout(dash):
-    rows = re.findall(r"<tr><td[^>]*>(.*?)</td><td[^>]*><b>(.*?)</b></td></tr>", dash.readout.value)
-    return {label.strip(): value for label, value in rows}
 
 
 def test_the_softer_and_stiffer_tracks_change_the_bed_layers_and_m_track_follows(d):
@@ -84,7 +79,7 @@ def test_every_line_is_railnbs_physics(d):
         assert marker.get_ydata()[0] == pytest.approx(100 * F / Q, rel=1e-12)
         assert h["resonance"] == pytest.approx(units.ms_to_kmh(design.resonance_speed(lam, ts.h, ts.m_nsm,
                                                                                      ts.m_track)), rel=1e-12)
-    text = readout(d)
+    text = d.readout_rows()
     assert text["force into the track F_max/Q"] == " | ".join(f"{h['load']:.3g}" for h in here) + "\u2009%"
     assert text["contact force P_max/Q"] == " | ".join(f"{h['contact']:.3g}" for h in here) + "\u2009%"
     assert text["h_TRACK (Eq. 8)"].startswith(" | ".join(f"{units.n_per_m_to_kn_per_mm(t.h):.3g}"
@@ -181,7 +176,7 @@ def test_labels_say_which_force_and_which_acceleration(d):
     assert left == ["softer bed (÷k)", "as set", "stiffer bed (×k)", "into the track F", "wheel–rail contact P"]
     assert "track's acceleration" in d.ax_a.get_ylabel() and "% of Q" in d.ax.get_ylabel()
     assert [line.get_linestyle() for line in d.contact_lines] == ["--"] * 3
-    text = readout(d)
+    text = d.readout_rows()
     for label in ("h_TRACK (Eq. 8)", "m_TRACK (Eq. 8)", "T_n", "force into the track F_max/Q",
                   "contact force P_max/Q", "track |z''|max", "wheel |z''+η''|max"):
         assert label in text, label

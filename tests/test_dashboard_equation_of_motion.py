@@ -1,6 +1,5 @@
 """Notebook 02's dashboard: the track from the layers, Eq. (6)'s parts, and the transient's own phase ψ."""
 
-import re
 
 import matplotlib.pyplot as plt
 import numpy as np
@@ -19,11 +18,6 @@ def eom():
     plt.close(d.fig)
 
 
-def readout_rows(d):
-    cells = re.findall(r"<td[^>]*>(.*?)</td>", d.readout.value)
-    text = [re.sub(r"<[^>]+>", "", c) for c in cells]
-    return dict(zip(text[::2], text[1::2]))
-
 
 def test_the_track_comes_from_the_layers_and_masses(eom):
     eom.set(ballast=200.0, rail_pad=100.0, m0=400.0, m_nsm=1.8)
@@ -33,7 +27,7 @@ def test_the_track_comes_from_the_layers_and_masses(eom):
     assert h == pytest.approx(float(p.h), rel=1e-12)
     assert m_track == pytest.approx(float(p.m_track), rel=1e-12)
     assert m_nsm == 1800.0 and a == units.mm_to_m(v["sagitta"]) / 2
-    rows = readout_rows(eom)
+    rows = eom.readout_rows()
     assert rows["h_TRACK | m_TRACK (Eq. 8)"] == (
         f"{_controls.fmt(units.n_per_m_to_kn_per_mm(p.h), 'kN/mm')} | {_controls.fmt(units.kg_to_tonne(p.m_track), 't')}")
     assert rows["T_n = 2π√(M/h_TRACK)"] == _controls.fmt(1e3 * p.natural_period, "ms")
@@ -65,7 +59,7 @@ def test_the_transient_line_is_eq6_with_its_own_phase_psi(eom):
         np.testing.assert_allclose(eom.steady.get_ydata(),
                                    units.m_to_mm(motion.steady_state(t, V, lam, a, zeta, h, m_nsm, m_track)),
                                    rtol=1e-12, atol=1e-15)
-        rows = readout_rows(eom)
+        rows = eom.readout_rows()
         assert rows["transient A (from rest)"] == _controls.fmt(units.m_to_mm(a) * A, "mm")
         assert rows["phase φ steady | ψ transient"] == (
             f"{_controls.fmt(np.degrees(phi), '°', 4)} | {_controls.fmt(np.degrees(psi), '°', 4)}")
@@ -83,7 +77,7 @@ def test_stiffer_ballast_raises_h_and_n(eom):
     assert after[4] > before[4] and after[6] < before[6]  # h up, m_TRACK down (Eq. 8)
     n = [lam / V * np.sqrt(h / (m + mt)) / (2 * np.pi) for V, lam, _, _, h, m, mt in (before, after)]
     assert n[1] > n[0]
-    assert readout_rows(eom)["n = T₁/T_n = ω_n/ω"] == _controls.fmt(n[1], "", 4)
+    assert eom.readout_rows()["n = T₁/T_n = ω_n/ω"] == _controls.fmt(n[1], "", 4)
 
 
 def test_labels_say_which_deflection(eom):

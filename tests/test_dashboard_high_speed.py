@@ -1,7 +1,6 @@
 """Notebook 04's dashboard, headless: Figure 2 is the track's acceleration, the wheel's beside it,
 both forces against railnb's, the track from the layers, the paper's T_n as an extra mass."""
 
-import re
 
 import matplotlib.pyplot as plt
 import numpy as np
@@ -19,11 +18,6 @@ def d():
     yield dash
     plt.close(dash.fig)
 
-
-def readout(dash):
-    """The read-out as {label: value} (HTML stripped)."""
-    rows = re.findall(r"<tr><td[^>]*>(.*?)</td><td[^>]*><b>(.*?)</b></td></tr>", dash.readout.value)
-    return {label.strip(): value for label, value in rows}
 
 
 def physics(dash):
@@ -65,7 +59,7 @@ def test_every_line_is_railnbs_physics(d, mode):
         expected = -(2 * np.pi / (k[0] * p["Tn"])) ** 2 / units.G * 1e-3 * defect.acceleration_factor(
             line.get_xdata(), k[0])
         np.testing.assert_allclose(line.get_ydata(), expected, rtol=1e-12)
-    text = readout(d)
+    text = d.readout_rows()
     assert f"{1e3 * p['Tn']:.4g}" in text["T_n"]
     assert text["force into the track F_max/Q"].startswith(f"{100 * p['F_max']:.3g}")
     assert text["contact force P_max/Q"].startswith(f"{100 * p['P_max']:.3g}")
@@ -142,7 +136,7 @@ def test_defaults_reproduce_the_case_study_as_printed_and_consistently(d):
     s = d.state()
     assert s["n"] == pytest.approx(2.5, abs=1e-3)
     assert s["track"].h == pytest.approx(CS.h_track, rel=1e-9)  # the layers give the paper's h_TRACK
-    text = readout(d)
+    text = d.readout_rows()
     z = units.m_to_mm(abs(s["z_end"]))
     assert z == pytest.approx(0.133, abs=1e-3)  # paper, Section 5
     assert text["|z(μ = 1)| = α·(m_NSM/M)·|y(1, n)|"].startswith(f"{z:.4g}")
@@ -200,7 +194,7 @@ def test_accelerations_in_the_readout_are_the_exact_peaks(d):
     wheel_peak = np.max(np.abs(d.wheel.get_ydata())) * s["ratio"] * 1.5 * units.G
     assert track_peak <= s["accel_max"] * (1 + 1e-12) and track_peak > 0.99 * s["accel_max"]
     assert wheel_peak <= s["wheel_accel_max"] * (1 + 1e-12) and wheel_peak > 0.99 * s["wheel_accel_max"]
-    text = readout(d)["max |z''| track  |  |z''+η''| wheel"]
+    text = d.readout_rows()["max |z''| track  |  |z''+η''| wheel"]
     assert text.startswith(f"{s['accel_max'] / units.G:.3g}")
 
 
@@ -218,9 +212,9 @@ def test_labels_say_which_acceleration_and_which_force(d):
     right = [t.get_text() for t in d.ax_q.get_legend().get_texts()]
     assert right == ["into the track F = h·z", "wheel–rail contact P"]
     assert "Q" in d.ax_q.get_ylabel()
-    text = readout(d)
+    text = d.readout_rows()
     assert {"h_TRACK (Eq. 8, from the layers)", "m_TRACK (Eq. 8)", "T_n", "force into the track F_max/Q",
             "contact force P_max/Q"} <= set(text)
     d.set(natural_period=PAPER)
-    assert f"{CS.paper_extra_mass:.0f} kg" in readout(d)["T_n"]
-    assert "extra" in readout(d)["m_TRACK (Eq. 8)"]
+    assert f"{CS.paper_extra_mass:.0f} kg" in d.readout_rows()["T_n"]
+    assert "extra" in d.readout_rows()["m_TRACK (Eq. 8)"]

@@ -1,6 +1,5 @@
 """Notebook 03's dashboard: Figure 1 is the track deflection; the wheel's displacement on request."""
 
-import re
 
 import matplotlib.pyplot as plt
 import numpy as np
@@ -19,11 +18,6 @@ def fig1():
     plt.close(d.fig)
 
 
-def readout_rows(d):
-    cells = re.findall(r"<td[^>]*>(.*?)</td>", d.readout.value)
-    text = [re.sub(r"<[^>]+>", "", c) for c in cells]
-    return dict(zip(text[::2], text[1::2]))
-
 
 def test_readout_in_mm_is_the_physics(fig1):
     fig1.set(speed=250.0, wavelength=3.0, sagitta=2.0, subgrade=40.0, m_nsm=1.3, m0=350.0)
@@ -31,7 +25,7 @@ def test_readout_in_mm_is_the_physics(fig1):
     p = design.track_properties([units.kn_per_mm_to_n_per_m(v[k]) for k in LAYER_NAMES], 1300.0, m0=350.0)
     V = units.kmh_to_ms(250.0)
     h, m, mt = float(p.h), 1300.0, float(p.m_track)
-    rows = readout_rows(fig1)
+    rows = fig1.readout_rows()
     z_max = dynamics.peak_track_deflection(V, 3.0, 2e-3, h, m, mt)
     assert rows["track z_max = α·(m_NSM/M)·max y"] == _controls.fmt(units.m_to_mm(z_max), "mm")
     z_end = dynamics.track_deflection(3.0 / V, V, 3.0, 2e-3, h, m, mt)

@@ -1,6 +1,5 @@
 """Notebook 01's dashboard: every control against the physics functions, labels by the glossary."""
 
-import re
 
 import matplotlib.pyplot as plt
 import numpy as np
@@ -19,12 +18,6 @@ def static():
     plt.close(d.fig)
 
 
-def readout_rows(d):
-    """The read-out as {label: value text}, tags stripped."""
-    cells = re.findall(r"<td[^>]*>(.*?)</td>", d.readout.value)
-    text = [re.sub(r"<[^>]+>", "", c) for c in cells]
-    return dict(zip(text[::2], text[1::2]))
-
 
 def test_one_track_one_vehicle_from_layers_and_masses(static):
     """h_TRACK, m_TRACK and T_n come from the layer and mass sliders, as in notebooks 02–03."""
@@ -37,7 +30,7 @@ def test_one_track_one_vehicle_from_layers_and_masses(static):
     assert s["m_track"] == pytest.approx(float(p.m_track), rel=1e-12)
     assert s["Tn"] == pytest.approx(float(p.natural_period), rel=1e-12)
     assert s["A"] == pytest.approx(float(p.reaction_ratio), rel=1e-12)
-    rows = readout_rows(static)
+    rows = static.readout_rows()
     assert rows["h_TRACK (Eq. 8)"] == _controls.fmt(units.n_per_m_to_kn_per_mm(p.h), "kN/mm")
     assert rows["m_TRACK (Eq. 8)"] == _controls.fmt(units.kg_to_tonne(p.m_track), "t")
     assert rows["T_n = 2π√(M/h_TRACK)"] == _controls.fmt(1e3 * p.natural_period, "ms")
@@ -62,7 +55,7 @@ def test_curve_defaults_are_the_illustrative_curve_and_q_i_is_the_formula(static
     static.set(cant_deficiency=200.0, h_cg=2.0, gauge=1.5, Q=100.0)
     s = static.state()
     assert s["Q_I"] == pytest.approx(float(loads.semi_static_load(100e3, 0.2, 2.0, 1.5)), rel=1e-12)
-    assert readout_rows(static)["Q_I = (2 I h_CG/e²)·Q"] == _controls.fmt(
+    assert static.readout_rows()["Q_I = (2 I h_CG/e²)·Q"] == _controls.fmt(
         units.n_to_kn(s["Q_I"]), f"kN ({100 * s['Q_I'] / s['Q']:.1f} % of Q)")
     assert "35.6 % of Q" in static.readout.value  # notebook 01's worked answer
     assert not static.message.value

@@ -24,6 +24,7 @@ how long a slider move costs.
 
 from __future__ import annotations
 
+import re
 import threading
 import time
 from contextlib import contextmanager
@@ -500,6 +501,12 @@ class Dashboard:
             for label, value in rows
         )
         self.readout.value = f"<table class='railnb-readout-table'>{body}</table>"
+
+    def readout_rows(self) -> dict:
+        """The read-out as shown, {label: value}, the HTML tags stripped (tests, notebooks)."""
+        cells = re.findall(r"<td[^>]*>(.*?)</td>", self.readout.value)
+        text = [re.sub(r"<[^>]+>", "", c).strip() for c in cells]
+        return dict(zip(text[::2], text[1::2]))
 
     @cached_property
     def widget(self):
