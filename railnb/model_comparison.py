@@ -146,16 +146,9 @@ def one_dof_contact_force(one_dof, speed, wavelength, sagitta, s):
     >>> round(float(one_dof_contact_force(d, 10.0, 60.0, 1e-2, 0.0)), 2)
     -1.64
     """
-    V = float(check("speed", speed, "m/s", 0.0, low_open=True))
-    lam = float(check("wavelength", wavelength, "m", 0.0, low_open=True))
-    a = float(check("sagitta", sagitta, "m", 0.0))
-    s = check("s", s, "m")
-    n = lam / (V * one_dof.natural_period)
+    s, mu, n, f0 = _on_the_dip(one_dof, speed, wavelength, sagitta, s)
     r = one_dof.m_nsm / (one_dof.m_nsm + one_dof.m_track)
-    zeta = one_dof.damping_ratio
-    mu = np.maximum(s / lam, 0.0)
-    f0 = a * one_dof.m_nsm * (2 * np.pi / one_dof.natural_period) ** 2  # F₀ = α·m_NSM·ω_n²
-    out = f0 * defect.contact_force(mu, n, r, zeta)
+    out = f0 * defect.contact_force(mu, n, r, one_dof.damping_ratio)
     return np.where(s >= 0, out, 0.0)
 
 
@@ -207,15 +200,22 @@ def one_dof_track_force(one_dof, speed, wavelength, sagitta, s):
     >>> round(F / 1e3, 2), round(F / f0 * 5.25, 9)
     (-11.37, -1.0)
     """
+    s, mu, n, f0 = _on_the_dip(one_dof, speed, wavelength, sagitta, s)
+    out = f0 * defect.track_force(mu, n, one_dof.damping_ratio)
+    return np.where(s >= 0, out, 0.0)
+
+
+def _on_the_dip(one_dof, speed, wavelength, sagitta, s):
+    """The inputs checked, and what both forces of the paper's model are made of: the wheel's
+    position s, μ = s/λ (0 before the dip), n = λ/(V·T_n) and F₀ = α·m_NSM·ω_n²."""
     V = float(check("speed", speed, "m/s", 0.0, low_open=True))
     lam = float(check("wavelength", wavelength, "m", 0.0, low_open=True))
     a = float(check("sagitta", sagitta, "m", 0.0))
     s = check("s", s, "m")
     n = lam / (V * one_dof.natural_period)
     mu = np.maximum(s / lam, 0.0)
-    f0 = a * one_dof.m_nsm * (2 * np.pi / one_dof.natural_period) ** 2  # F₀ = α·m_NSM·ω_n²
-    out = f0 * defect.track_force(mu, n, one_dof.damping_ratio)
-    return np.where(s >= 0, out, 0.0)
+    f0 = a * one_dof.m_nsm * (2 * np.pi / one_dof.natural_period) ** 2
+    return s, mu, n, f0
 
 
 def increment_ratio(track_, wheel, speed, wavelength, sagitta, *, reference="flat", after=3.0,
