@@ -44,6 +44,9 @@ the rest (widget front end, WebSocket, server, kernel queue). Between two slider
 slider is set back to the notebook's value (in the kernel), so each is measured with the
 others as the notebook has them.
 
+**Variants.** ``browser:public-mpl`` opens each notebook a second time, in a tab and kernel
+of its own with ``RAILNB_PUBLIC_MPL=1`` (:data:`COMPARE`), and measures every slider on both
+tabs in turn: what the private Matplotlib path saves, by the wall clock and in kernel CPU.
 The timing constants (:data:`QUIET_MS` and the others) and the tab live in
 :mod:`benchmarks.browser_tab`.
 
@@ -78,6 +81,21 @@ KEY_P95_GOAL = 0.100  # s
 DRAG_GOAL = 0.250  # s
 RATIO_GOAL = 1.5
 
+# ``browser:public-mpl``: each notebook also in a second tab whose kernel has this
+# environment, measured side by side (the dashboards' private-Matplotlib shortcuts off).
+COMPARE = {"public-mpl": ("RAILNB_PUBLIC_MPL=1", {"RAILNB_PUBLIC_MPL": "1"})}
+
+# Whether the tab's dashboards use private Matplotlib API (the guard's verdict, in its kernel).
+_PRIVATE_API_CODE = """
+try:
+    from railnb.dashboards import _mpl_compat
+    print(_mpl_compat.PRIVATE_API)
+except ImportError:
+    print("n/a")
+"""
+
+VARIANT_DIR = "variant-"  # the notebooks' copy for the k-th variant: variant-k/
+
 # Sizes: (full, quick).
 SIZES = {
     "key_steps": (8, 3),  # per slider
@@ -89,11 +107,13 @@ SIZES = {
 
 def notebooks(select=None):
     """The notebooks to measure: numbered, building a slider (read from their code), and, if
-    ``select`` names prefixes (``["03", "07_design"]``), starting with one of them."""
+    ``select`` names prefixes (``["03", "07_design"]``), starting with one of them (the
+    names of :data:`COMPARE` in ``select`` are no prefixes)."""
     names = sorted(p.name for p in NOTEBOOKS.glob("*.ipynb")
                    if p.name[:1].isdigit() and lab.builds_widgets(p))
-    if select:
-        names = [n for n in names if any(n.startswith(s) for s in select)]
+    prefixes = [s for s in select or () if s not in COMPARE]
+    if prefixes:
+        names = [n for n in names if any(n.startswith(s) for s in prefixes)]
     return names
 
 
@@ -175,40 +195,63 @@ def baseline_drag(tab, keys):
     return tab.drag(slider, direction(slider, value), drag_quiet_ms(keys))
 
 
-def measure_notebook(browser, server, name, base, quick, log_dir):
+def measure_notebook(browser, server, name, base, quick, log_dir, variants):
     """Every slider of notebook ``name``, the baseline tab ``base`` measured beside each
-    (order alternating) and dragged once after; the notebook's details."""
+    (order alternating) and dragged once after; the notebook's details.
+
+    ``variants`` ({name: kernel environment}, the first one as shipped) opens the notebook
+    once per variant, each in a tab and kernel of its own, all open at once: each slider is
+    measured on every tab in turn, their order rotating, so that they share the load.
+    """
     steps, drags = size(SIZES, "key_steps", quick), size(SIZES, "drags", quick)
     per_base, limit = size(SIZES, "baseline_steps", quick), size(SIZES, "sliders", quick)
     started = time.perf_counter()
-    tab = None
+    tabs = {}
     try:
-        tab = Tab(browser, server, name, log_dir)
+        for k, (variant, env) in enumerate(variants.items()):
+            # a copy of its own for each variant: JupyterLab gives one path one kernel
+            path = name if k == 0 else f"{VARIANT_DIR}{k}/{name}"
+            tabs[variant] = Tab(browser, server, path, log_dir, env, tag=k)
         opened = time.perf_counter() - started
-        measured = {}
+        first = next(iter(tabs.values()))
+        private = {variant: tab.kernel(_PRIVATE_API_CODE).strip() for variant, tab in tabs.items()}
+        for tab in tabs.values():
+            labels = [s["label"] for s in tab.sliders]
+            if labels != [s["label"] for s in first.sliders]:
+                raise RuntimeError(f"{name}: the variants show other sliders: {labels}")
+        measured = {variant: {} for variant in tabs}
         base_keys, base_drags = [], []
-        for i, slider in enumerate(tab.sliders[:limit]):
+        turn = [*tabs, None]  # None: the baseline
+        for i, slider in enumerate(first.sliders[:limit]):
             label = slider["label"] or f"slider {slider['id']}"
             if not slider["figs"]:
-                measured[label] = {"error": "no figure in the slider's dashboard"}
+                for variant in tabs:
+                    measured[variant][label] = {"error": "no figure in the slider's dashboard"}
                 continue
-            if i % 2:
-                base_keys += baseline_steps(base, per_base)
-            try:
-                keys, moves = measure_slider(tab, slider, steps, drags)
-                measured[label] = {"keys": keys, "drags": moves}
-            except Exception as exc:  # a broken slider: say so, measure the others
-                measured[label] = {"error": _error(exc)}
-            tab.restore(2 * QUIET_MS)
-            if not i % 2:
-                base_keys += baseline_steps(base, per_base)
+            shift = i % len(turn)
+            for variant in turn[shift:] + turn[:shift]:
+                if variant is None:
+                    base_keys += baseline_steps(base, per_base)
+                    continue
+                tab = tabs[variant]
+                try:
+                    keys, moves = measure_slider(tab, tab.sliders[i], steps, drags)
+                    measured[variant][label] = {"keys": keys, "drags": moves}
+                except Exception as exc:  # a broken slider: say so, measure the others
+                    measured[variant][label] = {"error": _error(exc)}
+                tab.restore(2 * QUIET_MS)
         base_drags.append(baseline_drag(base, base_keys))
     finally:
-        log = tab.close() if tab is not None else []
-    for entry in measured.values():
-        attach_kernel(entry.get("keys", []) + entry.get("drags", []), log)
-    return {"sliders": measured, "baseline_keys": base_keys, "baseline_drags": base_drags,
-            "cell_errors": tab.errors, "open_and_run_s": opened, "load_average": load_average(),
+        logs = {variant: tab.close() for variant, tab in tabs.items()}
+    for variant, entries in measured.items():
+        for entry in entries.values():
+            attach_kernel(entry.get("keys", []) + entry.get("drags", []), logs[variant])
+    shipped = next(iter(measured))
+    return {"sliders": measured[shipped],
+            "variants": {v: m for v, m in measured.items() if v != shipped},
+            "baseline_keys": base_keys, "baseline_drags": base_drags,
+            "private_api": private,
+            "cell_errors": first.errors, "open_and_run_s": opened, "load_average": load_average(),
             "seconds": time.perf_counter() - started}
 
 
@@ -242,12 +285,15 @@ def bench_browser(quick=False, select=None, out_dir=None, **_):
     tmp = Path(tempfile.mkdtemp(prefix="railnb-browser-bench-"))
     root, home = tmp / "root", tmp / "home"
     home.mkdir()
-    # the notebooks' folder, as the browser tests copy it
-    shutil.copytree(NOTEBOOKS, root, dirs_exist_ok=True, ignore=shutil.ignore_patterns(".ipynb_checkpoints"))
+    variants = {"as shipped": {}}
+    variants.update(v for key, v in COMPARE.items() if key in (select or ()))
+    for k in range(len(variants)):  # the notebooks' folder, as the browser tests copy it
+        shutil.copytree(NOTEBOOKS, root if k == 0 else root / f"{VARIANT_DIR}{k}", dirs_exist_ok=True,
+                        ignore=shutil.ignore_patterns(".ipynb_checkpoints"))
     shutil.copy(BASELINE, root / BASELINE.name)
     loads = [load_average()]
     started = time.perf_counter()
-    details = {"notebooks": {}, "quiet_ms": QUIET_MS, "drag_quiet_ms": DRAG_QUIET_MS,
+    details = {"notebooks": {}, "variants": variants, "quiet_ms": QUIET_MS, "drag_quiet_ms": DRAG_QUIET_MS,
                "drag_quiet_steps": DRAG_QUIET_STEPS, "drag_moves": DRAG_MOVES, "drag_hz": DRAG_HZ,
                "viewport": VIEWPORT, "sizes": {k: size(SIZES, k, quick) for k in SIZES}}
     try:
@@ -262,7 +308,7 @@ def bench_browser(quick=False, select=None, out_dir=None, **_):
                     for name in names:
                         try:
                             details["notebooks"][name] = measure_notebook(
-                                browser, server, name, base, quick, home)
+                                browser, server, name, base, quick, home, variants)
                         except Exception as exc:  # a notebook that fails: say so, go on
                             details["notebooks"][name] = {"error": _error(exc)}
                         loads.append(load_average())
@@ -324,6 +370,7 @@ def summarize_run(details):
             f"drag {ms(base_drags['worst_s']) if 'worst_s' in base_drags else '—'}",
             f"min {min(ratios):.2g}×" if ratios else "—", "",
             "key p95 ≤ 100 ms every slider, drag ≤ 250 ms, ≥ 1.5× the ipympl figure", met, note))
+        rows += compare_variants(name, d)
     base_keys, base_drags = summarize(all_base_keys), summarize(all_base_drags)
     details["baseline"] = {"key": base_keys, "drag": base_drags}
     if "time_s" in base_keys:
@@ -334,6 +381,68 @@ def summarize_run(details):
             note=f"kernel {_kernel(base_keys)} ms, wall (CPU), of which PNG {_png(base_keys)} ms, "
                  f"{_fmt((base_keys.get('png_bytes') or 0) / 1e3)} kB; browser after the PNG "
                  f"{_fmt(base_keys.get('after_png_ms'))} ms (medians)"))
+    return rows
+
+
+#: An optimisation is kept where it saves at least this much felt latency (issue 14) [s].
+SAVING_GOAL = 0.010
+
+
+def _cpu_per_update(samples):
+    """The kernel's CPU time per slider update over ``samples`` (drags) [ms]; None if none."""
+    cpu = sum(s.get("kernel_cpu_ms") or 0.0 for s in samples)
+    updates = sum(s.get("updates") or 0 for s in samples)
+    return cpu / updates if updates else None
+
+
+def compare_variants(name, d):
+    """Each other variant of notebook ``name`` against it as shipped, slider by slider: what
+    shipping saves (variant − shipped) on the medians of key steps, by the wall clock and in
+    the kernel's CPU time, and in the kernel's CPU time per update of a drag (a drag's
+    updates differ between two runs; per update they compare). Fills
+    ``d["variants"][variant][label]`` in place; one row per variant.
+
+    On a busy machine the wall clock's noise is tens of ms; the kernel's CPU time is what the
+    variant changes, and what a step costs on an idle machine beside the transport.
+    """
+    rows = []
+    for variant, entries in d.get("variants", {}).items():
+        saved, saved_cpu, saved_drag = {}, {}, {}
+        for label, entry in entries.items():
+            shipped = d["sliders"].get(label, {})
+            if "error" in entry or "key" not in shipped:
+                continue
+            entry["key"] = summarize(entry["keys"])
+            entry["drag"] = summarize(entry["drags"])
+            a, b = shipped["key"].get("time_s"), entry["key"].get("time_s")
+            if a and b:
+                entry["key_saved_s"] = b["median"] - a["median"]
+                entry["key_p95_saved_s"] = b["p95"] - a["p95"]
+                saved[label] = entry["key_saved_s"]
+            ca, cb = shipped["key"].get("kernel_cpu_ms"), entry["key"].get("kernel_cpu_ms")
+            if ca is not None and cb is not None:
+                entry["key_cpu_saved_ms"] = saved_cpu[label] = cb - ca
+            if "worst_s" in shipped["drag"] and "worst_s" in entry["drag"]:
+                entry["drag_saved_s"] = entry["drag"]["worst_s"] - shipped["drag"]["worst_s"]
+            pa, pb = _cpu_per_update(shipped["drags"]), _cpu_per_update(entry["drags"])
+            if pa is not None and pb is not None:
+                entry["drag_cpu_per_update_ms"] = (pa, pb)
+                entry["drag_cpu_saved_ms"] = saved_drag[label] = pb - pa
+        if not saved:
+            continue
+        worth = [label for label, v in saved.items() if v >= SAVING_GOAL]
+        worth_cpu = [label for label, v in saved_cpu.items() if v >= 1e3 * SAVING_GOAL]
+        worth_drag = [label for label, v in saved_drag.items() if v >= 1e3 * SAVING_GOAL]
+        rows.append(row(
+            "6 browser", f"{name}: as shipped against {variant}",
+            f"as shipped saves per key step {ms(float(np.median(list(saved.values()))))} by the wall "
+            f"clock (median over sliders; {ms(min(saved.values()))} to {ms(max(saved.values()))}), "
+            + (f"{float(np.median(list(saved_cpu.values()))):.2g} ms of kernel CPU "
+               f"({min(saved_cpu.values()):.2g} to {max(saved_cpu.values()):.2g} ms)" if saved_cpu else ""),
+            note="; ".join([
+                f"≥ 10 ms by the wall clock: {', '.join(worth) or 'none'}",
+                f"≥ 10 ms of kernel CPU per key step: {', '.join(worth_cpu) or 'none'}",
+                f"per drag update: {', '.join(worth_drag) or 'none'}"])))
     return rows
 
 
@@ -412,6 +521,7 @@ def markdown_sections(details):
                 f"1× | {_kernel(b)} | {_png(b)} | "
                 f"{_fmt((b.get('png_bytes') or 0) / 1e3)} | {_fmt(b.get('after_png_ms'))} | "
                 f"{_fmt(b.get('rest_ms'))} | | | |")
+    lines += _variant_lines(d)
     checks = [(name, label, e["key"]["late_frames"] + e["drag"]["late_frames"],
                e["key"]["unchanged"], e["key"]["no_frame"])
               for name, nb in d["notebooks"].items() for label, e in nb.get("sliders", {}).items()
@@ -422,4 +532,42 @@ def markdown_sections(details):
     lines += ["", f"Checks: frames after a step's quiet period (missed): {late}; key steps whose "
               f"figure did not change: {', '.join(unchanged) or 'none'}; key steps with no frame: "
               f"{', '.join(none) or 'none'}."]
+    return lines
+
+
+def _variant_lines(d):
+    """The report's table of the other variants against the notebooks as shipped."""
+    names = [v for v in d.get("variants", {}) if v != "as shipped"]
+    lines = []
+    for variant in names:
+        private = sorted({f"{v}: {nb['private_api'][v]}" for nb in d["notebooks"].values()
+                          for v in nb.get("private_api", {})})
+        lines += ["", f"### As shipped against {variant}, side by side", "",
+                  f"Each notebook open twice at once, in two tabs with a kernel each, {variant} in "
+                  "the second; every slider measured on both in turn. *Saved*: the second's "
+                  "number minus the first's (what shipping saves; the issue keeps an optimisation "
+                  "only where it saves ≥ 10 ms): the median key step by the wall clock and in the "
+                  "kernel's CPU time, and the kernel's CPU time per slider update of the drag. "
+                  "Private Matplotlib API in use, as each kernel's guard says: "
+                  f"{'; '.join(private) or 'not reported'}.", "",
+                  "| notebook | slider | key median, shipped | variant | saved | key, kernel CPU, "
+                  "shipped | variant | saved | drag, CPU per update, shipped | variant | saved |",
+                  "|---|---|---|---|---|---|---|---|---|---|---|"]
+        for name, nb in d["notebooks"].items():
+            for label, e in nb.get("variants", {}).get(variant, {}).items():
+                shipped = nb["sliders"].get(label, {})
+                if "key" not in e or "key" not in shipped:
+                    continue
+                a, b = shipped["key"].get("time_s"), e["key"].get("time_s")
+                if not (a and b):
+                    continue
+                ca, cb = shipped["key"].get("kernel_cpu_ms"), e["key"].get("kernel_cpu_ms")
+                cpu = (f"{_fmt(ca)} ms | {_fmt(cb)} ms | {e['key_cpu_saved_ms']:+.1f} ms"
+                       if "key_cpu_saved_ms" in e else "— | — | —")
+                pa, pb = e.get("drag_cpu_per_update_ms", (None, None))
+                drag = (f"{_fmt(pa)} ms | {_fmt(pb)} ms | {e['drag_cpu_saved_ms']:+.1f} ms"
+                        if "drag_cpu_saved_ms" in e else "— | — | —")
+                lines.append(
+                    f"| {name} | {label} | {ms(a['median'])} | {ms(b['median'])} | "
+                    f"{1e3 * e['key_saved_s']:+.1f} ms | {cpu} | {drag} |")
     return lines

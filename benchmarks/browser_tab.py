@@ -69,17 +69,19 @@ class Tab:
     figures are waited for and every slider's value kept, to be set back between sliders.
     """
 
-    def __init__(self, browser, server, name, log_dir):
-        """Open ``name`` on ``server`` in ``browser``; its kernel's log goes to ``log_dir``."""
+    def __init__(self, browser, server, name, log_dir, env=None, tag=0):
+        """Open ``name`` on ``server`` in ``browser``; its kernel's log goes to ``log_dir``
+        (``tag`` tells two tabs of one notebook apart), ``env`` into the kernel's
+        ``os.environ`` before the notebook runs."""
         self.name = name
-        self.log_path = Path(log_dir) / f"{Path(name).name}.kernel.json"
+        self.log_path = Path(log_dir) / f"{Path(name).name}.{tag}.kernel.json"
         self.context = browser.new_context(viewport=VIEWPORT, device_scale_factor=1)
         self.context.set_default_timeout(60_000)
         self.context.add_init_script(path=str(PROBE_JS))
         self.page = self.context.new_page()
         lab.open_notebook(self.page, server, name)
         out = self.kernel("from benchmarks import kernel_probe as _railnb_bench_probe\n"
-                          "_railnb_bench_probe.install()")
+                          f"_railnb_bench_probe.install({dict(env or {})!r})")
         if out.startswith("ERROR"):
             raise RuntimeError(f"{name}: the kernel probe did not install: {out}")
         lab.run_all_cells(self.page)

@@ -10,7 +10,8 @@ browser's ``performance.timeOrigin + performance.now()`` is on the same clock):
   the time the kernel waited for a core);
 * every PNG that ipympl encodes (``get_diff_image``): start, end, bytes, CPU time.
 
-Wrapping costs a few microseconds per message. :func:`snapshot` keeps every slider's value
+Wrapping costs a few microseconds per message. ``install(env)`` also sets environment
+variables first, for a variant of the notebook (``RAILNB_PUBLIC_MPL=1``). :func:`snapshot` keeps every slider's value
 after the notebook has run, :func:`restore` sets them back (between two sliders'
 measurements, so that each is measured with the others at the notebook's values), and
 :func:`dump` writes the log as JSON.
@@ -19,6 +20,7 @@ measurements, so that each is measured with the others at the notebook's values)
 from __future__ import annotations
 
 import json
+import os
 import time
 
 __all__ = ["install", "snapshot", "restore", "dump"]
@@ -40,9 +42,12 @@ def _label(msg) -> str:
     return method
 
 
-def install() -> None:
-    """Wrap the kernel's comm dispatch and ipympl's PNG encoder to log their times (once)."""
+def install(env=None) -> None:
+    """Wrap the kernel's comm dispatch and ipympl's PNG encoder to log their times (once);
+    put ``env`` ({name: value}) into ``os.environ`` first (before the notebook imports
+    railnb: a variant of it, e.g. ``RAILNB_PUBLIC_MPL=1``)."""
     global _INSTALLED
+    os.environ.update(env or {})
     if _INSTALLED:
         return
     import ipympl.backend_nbagg as nbagg

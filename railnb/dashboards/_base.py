@@ -19,7 +19,8 @@ and above it otherwise, and the figure as wide as the room it gets (:meth:`Dashb
 told the width by the browser, :mod:`._frontend`).
 
 Every update is timed (:attr:`Dashboard.timings`, seconds), so a notebook can show
-how long a slider move costs.
+how long a slider move costs. Under ipympl each frame goes to the browser as a PNG, encoded
+in about half Matplotlib's time (:mod:`._frames`).
 """
 
 from __future__ import annotations
@@ -38,6 +39,7 @@ from matplotlib.axes import Axes
 from matplotlib.image import AxesImage
 from matplotlib.transforms import Bbox
 
+from . import _frames
 from ._extents import AxesExtents
 
 __all__ = ["slider", "choice", "Dashboard"]
@@ -436,6 +438,7 @@ class Dashboard:
         # device pixel ratio and shows the canvas at this size).
         self._design_px = self._css_size()
         if isinstance(canvas, widgets.DOMWidget):  # ipympl
+            _frames.install(canvas)  # the same frames for the browser, encoded faster
             canvas.header_visible = False
             canvas.footer_visible = False
             canvas.toolbar_position = "right"
