@@ -44,9 +44,10 @@ the rest (widget front end, WebSocket, server, kernel queue). Between two slider
 slider is set back to the notebook's value (in the kernel), so each is measured with the
 others as the notebook has them.
 
-**Variants.** ``browser:public-mpl`` opens each notebook a second time, in a tab and kernel
-of its own with ``RAILNB_PUBLIC_MPL=1`` (:data:`COMPARE`), and measures every slider on both
-tabs in turn: what the private Matplotlib path saves, by the wall clock and in kernel CPU.
+**Variants.** ``browser:plain-frames`` opens each notebook a second time, in a tab and kernel
+of its own with ``RAILNB_PLAIN_FRAMES=1`` (:data:`COMPARE`: Matplotlib's own PNG encoding of
+ipympl's frames, :mod:`railnb.dashboards._frames`), and measures every slider on both tabs in
+turn: what the faster encoding saves, by the wall clock and in kernel CPU.
 The timing constants (:data:`QUIET_MS` and the others) and the tab live in
 :mod:`benchmarks.browser_tab`.
 
@@ -81,15 +82,17 @@ KEY_P95_GOAL = 0.100  # s
 DRAG_GOAL = 0.250  # s
 RATIO_GOAL = 1.5
 
-# ``browser:public-mpl``: each notebook also in a second tab whose kernel has this
-# environment, measured side by side (the dashboards' private-Matplotlib shortcuts off).
-COMPARE = {"public-mpl": ("RAILNB_PUBLIC_MPL=1", {"RAILNB_PUBLIC_MPL": "1"})}
+# ``browser:plain-frames``: each notebook also in a second tab whose kernel has this
+# environment, measured side by side (Matplotlib's own encoding of ipympl's frames).
+COMPARE = {"plain-frames": ("RAILNB_PLAIN_FRAMES=1", {"RAILNB_PLAIN_FRAMES": "1"})}
 
-# Whether the tab's dashboards use private Matplotlib API (the guard's verdict, in its kernel).
+# Whether the tab's figures encode their frames with railnb's encoder (each canvas's verdict).
 _PRIVATE_API_CODE = """
 try:
-    from railnb.dashboards import _mpl_compat
-    print(_mpl_compat.PRIVATE_API)
+    import matplotlib.pyplot as plt
+    from railnb.dashboards import _frames
+    canvases = [plt.figure(n).canvas for n in plt.get_fignums()]
+    print(f"railnb frames on {sum(map(_frames.installed, canvases))} of {len(canvases)} figures")
 except ImportError:
     print("n/a")
 """
@@ -548,7 +551,7 @@ def _variant_lines(d):
                   "number minus the first's (what shipping saves; the issue keeps an optimisation "
                   "only where it saves ≥ 10 ms): the median key step by the wall clock and in the "
                   "kernel's CPU time, and the kernel's CPU time per slider update of the drag. "
-                  "Private Matplotlib API in use, as each kernel's guard says: "
+                  "Frames encoded by railnb (private WebAgg frame state), as each kernel says: "
                   f"{'; '.join(private) or 'not reported'}.", "",
                   "| notebook | slider | key median, shipped | variant | saved | key, kernel CPU, "
                   "shipped | variant | saved | drag, CPU per update, shipped | variant | saved |",

@@ -8,10 +8,11 @@ browser's ``performance.timeOrigin + performance.now()`` is on the same clock):
   its start and end (everything the kernel does for it: the dashboard's update, its
   redraw, the PNG) and the CPU time it took (on a busy machine the wall time also holds
   the time the kernel waited for a core);
-* every PNG that ipympl encodes (``get_diff_image``): start, end, bytes, CPU time.
+* every PNG that ipympl encodes (``get_diff_image``, or railnb's faster encoder of the same
+  frames, :mod:`railnb.dashboards._frames`): start, end, bytes, CPU time.
 
 Wrapping costs a few microseconds per message. ``install(env)`` also sets environment
-variables first, for a variant of the notebook (``RAILNB_PUBLIC_MPL=1``). :func:`snapshot` keeps every slider's value
+variables first, for a variant of the notebook (``RAILNB_PLAIN_FRAMES=1``). :func:`snapshot` keeps every slider's value
 after the notebook has run, :func:`restore` sets them back (between two sliders'
 measurements, so that each is measured with the others at the notebook's values), and
 :func:`dump` writes the log as JSON.
@@ -45,7 +46,7 @@ def _label(msg) -> str:
 def install(env=None) -> None:
     """Wrap the kernel's comm dispatch and ipympl's PNG encoder to log their times (once);
     put ``env`` ({name: value}) into ``os.environ`` first (before the notebook imports
-    railnb: a variant of it, e.g. ``RAILNB_PUBLIC_MPL=1``)."""
+    railnb: a variant of it, e.g. ``RAILNB_PLAIN_FRAMES=1``)."""
     global _INSTALLED
     os.environ.update(env or {})
     if _INSTALLED:
@@ -64,15 +65,24 @@ def install(env=None) -> None:
         finally:
             LOG.append(("comm", start, time.time(), _label(msg), time.thread_time() - cpu))
 
-    def get_diff_image(self):
-        """ipympl's PNG of the canvas (or of what changed), timed, its size logged."""
-        start, cpu = time.time(), time.thread_time()
-        png = encode(self)
-        LOG.append(("png", start, time.time(), len(png) if png else 0, time.thread_time() - cpu))
-        return png
+    def timed(encode):
+        def get_diff_image(canvas):
+            """The PNG of the canvas (or of what changed), timed, its size logged."""
+            start, cpu = time.time(), time.thread_time()
+            png = encode(canvas)
+            LOG.append(("png", start, time.time(), len(png) if png else 0, time.thread_time() - cpu))
+            return png
+
+        return get_diff_image
 
     BaseComm.handle_msg = handle_msg
-    nbagg.Canvas.get_diff_image = get_diff_image
+    nbagg.Canvas.get_diff_image = timed(encode)  # Matplotlib's encoder, as ipympl inherits it
+    try:  # and railnb's, which a dashboard's canvas calls instead (unless RAILNB_PLAIN_FRAMES)
+        from railnb.dashboards import _frames
+    except ImportError:  # a railnb without it
+        pass
+    else:
+        _frames.diff_image = timed(_frames.diff_image)
     _INSTALLED = True
 
 
