@@ -297,12 +297,22 @@ PER_OSCILLATION = 16  # grid nodes per period of the fastest term, to bracket ev
 CHUNK = 2048
 
 
+def similar_n(n):
+    """The indices of ``n`` (1-D, > 0) in groups of about the same size, in ascending order:
+    ceil(n) = 1, 2, 3–4, 5–8, … . A grid as fine as a group's largest n needs then costs at
+    most about twice what each of its n needs (one grid for all of n = 0.1 … 10, as fine as
+    n = 10 needs, made a spectrum cost 2.5 times as much)."""
+    order = np.argsort(n, kind="stable")
+    key = np.ceil(np.log2(np.maximum(np.ceil(n[order]), 1.0)))
+    return np.split(order, np.flatnonzero(np.diff(key)) + 1) if order.size else []
+
+
 def maximum(n, kernel, *extra, margin=0.0):
     """Maximum over μ in [0, 1] of kernel(μ, n, *extra)[0] for every n (validated array;
     ``extra`` are parameters shaped like n, e.g. a damping ratio and a mass ratio).
 
     For n < 10 a grid over the whole defect with 16 nodes per oscillation brackets every
-    local maximum. For n ≥ 10 the maxima of y and of ±f lie within 2/n of μ = ½ (y, +f)
+    local maximum (one grid per group of n of about the same size). For n ≥ 10 the maxima of y and of ±f lie within 2/n of μ = ½ (y, +f)
     or of the ends (−f): outside those windows 2(n² − 1)·y ≤ 1 + cos(4π/n), while the
     node k/n nearest ½ already reaches 1 + cos(π/n) (likewise for f, with n² in front),
     so three windows of half-width 2/n, with the same node density, suffice: the cost per n
@@ -319,8 +329,8 @@ def maximum(n, kernel, *extra, margin=0.0):
     peak = np.empty_like(flat)
     where = np.empty_like(flat)
     small = np.flatnonzero(flat < N_WINDOWS)
-    for idx in np.array_split(small, max(1, -(-small.size // CHUNK))):
-        if idx.size:
+    for group in similar_n(flat[small]):
+        for idx in np.array_split(small[group], max(1, -(-group.size // CHUNK))):
             points = int(PER_OSCILLATION * (np.ceil(flat[idx].max()) + 2)) + 1
             grid = np.linspace(0.0, 1.0, points)[None, :]
             peak[idx], where[idx] = peak_on_grid((flat[idx], *(e[idx] for e in extra)), grid, kernel)
