@@ -42,7 +42,8 @@ redraw, the PNG encoding apart; its CPU time beside: on a busy machine the rest 
 kernel waited for a core), *browser after the PNG arrived* (decode, re-encode, draw), and
 the rest (widget front end, WebSocket, server, kernel queue). Between two sliders every
 slider is set back to the notebook's value (in the kernel), so each is measured with the
-others as the notebook has them.
+others as the notebook has them, and the figures are left to settle (no frame for
+:data:`RESTORE_QUIET_MS`: notebook 09's beam model runs once the sliders rest).
 
 **Variants.** ``browser:plain-frames`` opens each notebook a second time, in a tab and kernel
 of its own with ``RAILNB_PLAIN_FRAMES=1`` (:data:`COMPARE`: Matplotlib's own PNG encoding of
@@ -68,7 +69,7 @@ import numpy as np
 
 from . import lab
 from .browser_tab import (DRAG_HZ, DRAG_MOVES, DRAG_QUIET_MS, DRAG_QUIET_STEPS, HERE, QUIET_MS,
-                          VIEWPORT, Tab, attach_kernel, direction, drag_quiet_ms, key_steps)
+                          RESTORE_QUIET_MS, VIEWPORT, Tab, attach_kernel, direction, drag_quiet_ms, key_steps)
 from .report import load_average, met_mark, ms, row
 from .timing import size, stats
 from .workbook import ROOT, tree_env
@@ -242,7 +243,7 @@ def measure_notebook(browser, server, name, base, quick, log_dir, variants):
                     measured[variant][label] = {"keys": keys, "drags": moves}
                 except Exception as exc:  # a broken slider: say so, measure the others
                     measured[variant][label] = {"error": _error(exc)}
-                tab.restore(2 * QUIET_MS)
+                tab.restore(RESTORE_QUIET_MS)
         base_drags.append(baseline_drag(base, base_keys))
     finally:
         logs = {variant: tab.close() for variant, tab in tabs.items()}

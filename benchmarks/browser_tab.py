@@ -29,6 +29,11 @@ QUIET_MS = 150  # no frame for this long after a key step: the figure has stoppe
 # DRAG_QUIET_STEPS of the slider's median key step if that is longer.
 DRAG_QUIET_MS = 500
 DRAG_QUIET_STEPS = 3
+# Between two sliders, after the sliders are set back: no frame for this long, longer than
+# the work a dashboard does on its own after the sliders rest (notebook 09 starts its beam
+# model 0.4 s after the last change and draws the result when it is done): that frame must
+# not land in the next slider's first key step.
+RESTORE_QUIET_MS = 1200
 TIMEOUT_MS = 3000  # no frame at all this long after the input: the step drew nothing
 LIMIT_MS = 15000  # frames still coming after this long: give up on the step (busy)
 DRAG_MOVES = 25
