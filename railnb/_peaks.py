@@ -36,6 +36,8 @@ against the robust search). Inputs are trusted: :mod:`railnb.defect` validates t
 from __future__ import annotations
 
 import functools
+import threading
+from collections import OrderedDict
 
 import numpy as np
 
@@ -295,6 +297,44 @@ def spline_y_max(n):
 N_WINDOWS = 10.0
 PER_OSCILLATION = 16  # grid nodes per period of the fastest term, to bracket every extremum
 CHUNK = 2048
+
+
+class GridMemo:
+    """``func(mu, n, zeta)`` remembered for the last few bracketing grids, by the content of
+    its inputs.
+
+    A search evaluates its kernel once on a whole grid (rows of n × nodes of μ) and then at a
+    few points for Newton; the grid is the cost. The same grid comes back when the same n and ζ
+    are searched again for the other sign (a spectrum's maximum and minimum), or with another
+    parameter the kernel is affine in (the contact force's mass ratio: P/F₀ = r·(y + κy′) −
+    (1 − r)/(2n²)·cos 2πμ, and only y, y′ cost), so the part that does not change is kept.
+    Inputs under ``least`` elements are not remembered (Newton's points: the key would cost
+    more than they do). The arrays returned are read-only.
+    """
+
+    def __init__(self, func, size=8, least=4096):
+        self.func, self.size, self.least = func, size, least
+        self._cache = OrderedDict()
+        self._lock = threading.Lock()
+
+    def __call__(self, mu, n, zeta):
+        mu, n, zeta = (np.asarray(a, dtype=float) for a in (mu, n, zeta))
+        if np.broadcast(mu, n, zeta).size < self.least:
+            return self.func(mu, n, zeta)
+        key = tuple((a.shape, a.tobytes()) for a in (mu, n, zeta))
+        with self._lock:
+            hit = self._cache.get(key)
+            if hit is not None:
+                self._cache.move_to_end(key)
+                return hit
+        value = tuple(self.func(mu, n, zeta))
+        for array in value:
+            array.flags.writeable = False
+        with self._lock:
+            self._cache[key] = value
+            while len(self._cache) > self.size:
+                self._cache.popitem(last=False)
+        return value
 
 
 def similar_n(n):

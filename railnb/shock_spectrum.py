@@ -113,9 +113,12 @@ def _grid_points(n_top):
     return int(16 * (np.ceil(n_top) + 2)) + 1
 
 
+_forced_on_grid = _peaks.GridMemo(_modes.forced)  # both signs' searches share the grid's y, y'
+
+
 def _on_defect(mu, n, zeta, slopes=True):
     """y, y', y'' on the defect (y'' from the equation of motion), the kernel of the search."""
-    y, dy = _modes.forced(mu, n, zeta)
+    y, dy = _forced_on_grid(mu, n, zeta)
     if not slopes:
         return (y,)
     w = 2.0 * np.pi * n
@@ -446,7 +449,7 @@ FORCES = ("contact", "track")
 
 
 
-def _damped_state(mu, n, zeta):
+def _damped_state_of(mu, n, zeta):
     """y, y' on the defect, damped: by two modes where that is exact (n ≥ 10, ζ ≤ 0.9, see
     :func:`railnb._modes.forced_modes`), else by the divided differences."""
     mu, n, zeta = np.broadcast_arrays(mu, n, zeta)
@@ -460,6 +463,10 @@ def _damped_state(mu, n, zeta):
     rest = ~modal
     y[rest], dy[rest] = _modes.forced(mu[rest], n[rest], zeta[rest])
     return y, dy
+
+
+# The grid's y, y' kept for the other sign and for another mass ratio (P/F₀ is affine in r).
+_damped_state = _peaks.GridMemo(_damped_state_of)
 
 
 def _force_kernel(mu, n, zeta, r, slopes=True):
