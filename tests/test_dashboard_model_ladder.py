@@ -154,10 +154,10 @@ def test_busy_state_headless(dash):
     assert dash.beam_contact.get_alpha() == 1.0
 
 
-def test_frames_equal_a_full_draw_and_faint_curves_redraw_their_axes(dash):
-    """Slider moves blit the paper's curves over the background, which holds the beam curves;
-    when these turn faint or current, their axes are drawn again. Either way the pixels equal a
-    full redraw."""
+def test_frames_equal_a_full_draw_and_faint_curves_blit(dash):
+    """Slider moves blit the paper's curves and the beam curves over the background; when these
+    turn faint or current, that too is a blit unless the limits change. Either way the pixels
+    equal a full redraw."""
     canvas = dash.fig.canvas
     dash.set(**FAST)
     dash.compute_beam()
@@ -174,7 +174,18 @@ def test_frames_equal_a_full_draw_and_faint_curves_redraw_their_axes(dash):
         np.testing.assert_array_equal(shown, np.asarray(canvas.buffer_rgba()), err_msg=str(values))
         if values == {"speed": 340.0}:  # already faint: nothing but the paper's curves moved
             assert dash.redraws["blit"] == before["blit"] + 1
-    assert dash.redraws["axes"] >= 2  # faint, then current again
+    # faint again, without moving the limits: a blit, not a redraw of the two axes
+    dash.set(sagitta=dash.controls["sagitta"].value + dash.controls["sagitta"].step)
+    assert dash.beam_state != "current" and dash.beam_contact.get_alpha() < 0.5
+    before = dict(dash.redraws)
+    dash.compute_beam()  # current again: the curves change, the limits may
+    after_result = dict(dash.redraws)
+    dash.set(sagitta=dash.controls["sagitta"].value + dash.controls["sagitta"].step)  # faint
+    assert dash.redraws["blit"] == after_result["blit"] + 1, (before, after_result, dash.redraws)
+    shown = np.asarray(canvas.buffer_rgba()).copy()
+    dash._legend_cache.clear()
+    canvas.draw()
+    np.testing.assert_array_equal(shown, np.asarray(canvas.buffer_rgba()))
 
 
 def test_refused_settings_are_shown_with_the_reason(monkeypatch):

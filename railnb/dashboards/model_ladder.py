@@ -280,7 +280,6 @@ class ModelLadderDashboard(Dashboard):
         self._task = None
         self._track_cache = self._job_cache = self._winkler_cache = (None, None)
         self._beam_drawn = None  # (the result drawn, whether it was current)
-        self._beam_dirty = False  # the beam curves (in the background) changed: redraw their axes
         self.beam = self.comparison = None
         self._set_beam(_compute_here(self.job()))
         super().__init__()
@@ -431,13 +430,8 @@ class ModelLadderDashboard(Dashboard):
         self._beam_changed()
 
     def _redraw_changed(self, before):
-        """Blit, or redraw the axes whose limits changed — and the beam model's two axes when
-        its curves (drawn into the background: they do not move with the sliders) changed."""
+        """Blit, or redraw the axes whose limits changed."""
         changed = {ax: old for ax, old, new in zip(self.fig.axes, before, self._limits()) if old != new}
-        if self._beam_dirty:
-            for ax in (self.ax, self.sleeper_ax):
-                changed.setdefault(ax, (ax.get_xlim(), ax.get_ylim()))
-            self._beam_dirty = False
         self.redraw(full=bool(changed), axes=changed)
 
     def _beam_changed(self):
@@ -574,9 +568,12 @@ class ModelLadderDashboard(Dashboard):
         self.fig.tight_layout(h_pad=0.6, w_pad=1.0)
 
     def animated_artists(self):
-        # The beam model's curves are not here: they change only with a result (and between
-        # current and faint), and are drawn into the background then.
-        return [self.dip_line, self.dip_ends, self.paper_contact, self.paper_track, self.paper_seat, self.speed_band,
+        # The beam model's curves too, although they change only with a result (and between
+        # current and faint): blitting them costs no more than the paper's curves alone (8.6
+        # against 8.5 ms a move, headless), while drawing their two axes again when they turned
+        # faint cost 110 ms — on the first key step after every rest.
+        return [self.flight, self.beam_contact, self.beam_seat, self.beam_seat_dots,
+                self.dip_line, self.dip_ends, self.paper_contact, self.paper_track, self.paper_seat, self.speed_band,
                 self.speed_line,
                 self.winkler_under, self.winkler_peak, self.beam_deflection]
 
@@ -620,12 +617,10 @@ class ModelLadderDashboard(Dashboard):
         self._readout(st, cmp)
 
     def _draw_beam(self, beam, current):
-        """Put the beam model's result into its curves (part of the background), full or faint;
-        only when that changes, and then flag their axes for a redraw."""
+        """Put the beam model's result into its curves, full or faint; only when that changes."""
         if self._beam_drawn == (beam, current):
             return
         self._beam_drawn = (beam, current)
-        self._beam_dirty = True
         if beam is not None and beam.dip is not None:
             d = beam.dip
             self.beam_contact.set_data(d.s, d.contact_force / 1e3)
