@@ -1,20 +1,22 @@
-"""The frames ipympl sends to the browser: the same pictures, encoded in half the time.
+"""The frames ipympl sends to the browser: the same pictures, encoded with less CPU.
 
 After every draw or blit, ipympl (through Matplotlib's WebAgg core, whose
 ``get_diff_image`` it inherits) sends the browser a PNG of the whole canvas: in *diff* mode
 the pixels that changed since the last frame, every other pixel transparent, in *full* mode
 all of them (after a resize, or when a pixel is not opaque). Matplotlib encodes that PNG
-with Pillow's defaults, zlib level 6: on the 1100 × 660 px figure of notebook 06 about 25 ms
-a frame, half of what the kernel spends on a slider step. At zlib level 1 with the
-run-length strategy (``compress_level=1, compress_type=Z_RLE``) the same frame takes about
-half that, and its size stays within a few per cent (mostly transparent pixels compress
-well either way); the browser decodes it as fast. The browser benchmark measures the
+with Pillow's defaults, zlib level 6; at zlib level 1 with the run-length strategy
+(``compress_level=1, compress_type=Z_RLE``) the same frame costs less CPU at about the same
+size (mostly transparent pixels compress well either way). The browser benchmark measures the
 saving where a person feels it, as shipped against ``RAILNB_PLAIN_FRAMES=1``
-(``python -m benchmarks.run --only browser browser:plain-frames``).
+(``python -m benchmarks.run --only browser browser:plain-frames``;
+``benchmarks/results/browser/plain_frames.md``): the PNG of a key step took 1.64× less CPU
+(median over 106 sliders; notebook 06's 18 ms against 28), a key step 7 ms less kernel CPU
+and 8 ms less by the wall clock (medians), ≥ 10 ms by the wall clock on 47 sliders.
 
 :func:`install` gives one canvas a ``get_diff_image`` that decides the mode and picks the
 pixels exactly as Matplotlib's does (3.8 to 3.11 share it line for line) and only encodes
-them faster. That needs four of the canvas's private attributes (:data:`NEEDS`), so it is
+them faster. That needs three private attributes of the canvas (:data:`NEEDS`: its frame
+state, beside its public ``set_image_mode``), so it is
 installed only on a canvas that has them all, and never when the environment variable
 ``RAILNB_PLAIN_FRAMES`` is set; otherwise the canvas keeps Matplotlib's own method. The
 tests decode both methods' frames over the same draws and blits and require the same pixels.
@@ -31,8 +33,8 @@ from PIL import Image
 
 __all__ = ["NEEDS", "ENCODING", "install", "installed", "diff_image"]
 
-#: What :func:`diff_image` uses of the canvas beyond its public API: Matplotlib's WebAgg
-#: canvas keeps its frame state in these.
+#: What :func:`diff_image` needs of the canvas: Matplotlib's WebAgg canvas keeps its frame state
+#: in the three private ones.
 NEEDS = ("_png_is_old", "_force_full", "_last_buff", "set_image_mode")
 #: Pillow's PNG options for a frame: fast zlib, run-length matching (long runs of one colour
 #: or of transparent pixels are what a figure's frames hold).
