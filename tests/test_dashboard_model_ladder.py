@@ -139,8 +139,9 @@ def test_no_control_is_decorative(dash):
 
 
 def test_busy_state_headless(dash):
-    """Out of date after a move (faint curves, no beam numbers), current after compute_beam;
-    moving back to what was computed is current again without a run."""
+    """Out of date after a move (faint curves, the beam's numbers of its last result faint, the
+    read-out's rows the same), current after compute_beam; moving back to what was computed is
+    current again without a run."""
     dash.set(**FAST)
     dash.compute_beam()
     assert dash.beam_state == "current" and "up to date" in dash.beam_status.value
@@ -148,7 +149,15 @@ def test_busy_state_headless(dash):
     computed = dash.beam
     dash.set(speed=FAST["speed"] - 10)
     assert dash.beam_state == "stale" and "out of date" in dash.beam_status.value
-    assert dash.beam_contact.get_alpha() < 0.5 and "ratio paper/beam" not in dash.readout.value
+    assert dash.beam_contact.get_alpha() < 0.5
+    current_rows, stale_rows = None, dash.readout_rows()
+    assert "railnb-last-result" in dash.readout.value
+    dash.set(speed=FAST["speed"])
+    current_rows = dash.readout_rows()
+    assert "railnb-last-result" not in dash.readout.value
+    assert list(stale_rows) == list(current_rows)  # the same rows: the read-out keeps its width
+    assert stale_rows["ratio paper/beam"] == current_rows["ratio paper/beam"]  # the last result's
+    dash.set(speed=FAST["speed"] - 10)
     dash.set(speed=FAST["speed"])
     assert dash.beam is computed and dash.beam_state == "current"
     assert dash.beam_contact.get_alpha() == 1.0

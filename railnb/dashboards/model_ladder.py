@@ -148,6 +148,11 @@ def _pool():
     return _POOL
 
 
+def _faint(text):
+    """A read-out value of the beam model's last result, shown while it is out of date."""
+    return f"<span class='railnb-last-result' style='opacity:0.45' title='the last result'>{text}</span>"
+
+
 def _running_loop():
     try:
         return asyncio.get_running_loop()
@@ -664,16 +669,22 @@ class ModelLadderDashboard(Dashboard):
             ("Winkler w(0) at V / static", fmt(st["winkler_at_speed"], "", 5)),
             ("paper: peak P", fmt((float(np.max(st["contact"])) - st["load"]) / 1e3, "kN")),
         ]
-        if cmp is not None:
+        # Out of date, the beam model's rows show its last result, faint like its curves: the
+        # read-out keeps its rows and its width, so that the figure beside it keeps its room
+        # (a read-out that lost its widest rows on the first key step after a rest made the
+        # browser resize the figure: a full draw, twice, as the rows went and came back).
+        last = cmp if cmp is not None else self.comparison
+        if last is not None and not (cmp is None and self.beam is not None and self.beam.error):
+            beam = (lambda text: text) if cmp is not None else _faint
             rows += [
-                ("beam: peak P (from its perfect-rail run)", fmt(cmp["beam"] / 1e3, "kN")),
-                ("ratio paper/beam", fmt(cmp["ratio"], "", 3)),
-                ("beam: peak P (from Q: ripple in)", fmt(cmp["beam_from_load"] / 1e3, "kN")),
-                ("beam: sleeper-passing ripple", fmt(cmp["ripple"] / 1e3, "kN p-p")),
+                ("beam: peak P (from its perfect-rail run)", beam(fmt(last["beam"] / 1e3, "kN"))),
+                ("ratio paper/beam", beam(fmt(last["ratio"], "", 3))),
+                ("beam: peak P (from Q: ripple in)", beam(fmt(last["beam_from_load"] / 1e3, "kN"))),
+                ("beam: sleeper-passing ripple", beam(fmt(last["ripple"] / 1e3, "kN p-p"))),
                 ("rail seat max: paper; beam", f"{fmt(float(np.max(st['sleeper'])) / 1e3, 'kN')}; "
-                                               f"{fmt(cmp['rail_seat_max'] / 1e3, 'kN')}"),
-                ("beam: wheel in the air", f"{fmt(cmp['flight'] * 1e3, 'mm')}, lands at "
-                                           f"{fmt(cmp['landing'] / 1e3, 'kN')}" if cmp["lost_contact"] else "no"),
+                                               + beam(fmt(last["rail_seat_max"] / 1e3, "kN"))),
+                ("beam: wheel in the air", beam(f"{fmt(last['flight'] * 1e3, 'mm')}, lands at "
+                                                f"{fmt(last['landing'] / 1e3, 'kN')}" if last["lost_contact"] else "no")),
             ]
         else:
             rows.append(("beam model", "out of date" if self.beam is None or not self.beam.error else "refused"))
