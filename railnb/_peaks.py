@@ -352,7 +352,8 @@ def maximum(n, kernel, *extra, margin=0.0):
     ``extra`` are parameters shaped like n, e.g. a damping ratio and a mass ratio).
 
     For n < 10 a grid over the whole defect with 16 nodes per oscillation brackets every
-    local maximum (one grid per group of n of about the same size). For n ≥ 10 the maxima of y and of ±f lie within 2/n of μ = ½ (y, +f)
+    local maximum (one grid per group of n of about the same size, :func:`similar_n`). For
+    n ≥ 10 the maxima of y and of ±f lie within 2/n of μ = ½ (y, +f)
     or of the ends (−f): outside those windows 2(n² − 1)·y ≤ 1 + cos(4π/n), while the
     node k/n nearest ½ already reaches 1 + cos(π/n) (likewise for f, with n² in front),
     so three windows of half-width 2/n, with the same node density, suffice: the cost per n

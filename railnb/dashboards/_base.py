@@ -20,7 +20,7 @@ told the width by the browser, :mod:`._frontend`).
 
 Every update is timed (:attr:`Dashboard.timings`, seconds), so a notebook can show
 how long a slider move costs. Under ipympl each frame goes to the browser as a PNG, encoded
-in about half Matplotlib's time (:mod:`._frames`).
+with less CPU than Matplotlib's own encoding (:mod:`._frames`).
 """
 
 from __future__ import annotations

@@ -45,9 +45,7 @@ _ENV = "RAILNB_PLAIN_FRAMES"
 def install(canvas) -> bool:
     """Give ``canvas`` the faster :func:`diff_image`, if it has what that needs and
     ``RAILNB_PLAIN_FRAMES`` is not set; whether it did."""
-    if os.environ.get(_ENV) or not all(hasattr(canvas, name) for name in NEEDS):
-        return False
-    if not hasattr(canvas, "get_renderer"):
+    if os.environ.get(_ENV) or not all(hasattr(canvas, name) for name in (*NEEDS, "get_renderer")):
         return False
 
     def get_diff_image():
