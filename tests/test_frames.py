@@ -124,15 +124,18 @@ def test_railnb_plain_frames_keeps_matplotlibs_frames(ipympl_backend, monkeypatc
     plt.close(d.fig)
 
 
-def test_the_same_frames_as_matplotlibs(ipympl_backend):
+@pytest.mark.parametrize("name, control", [("passage", "speed"), ("design_map", "sagitta")])
+def test_the_same_frames_as_matplotlibs(ipympl_backend, name, control):
     """Frame by frame, from the same state, both methods choose the same mode and encode the
-    same pixels (PNG is lossless: only the compression differs)."""
-    d = _dashboards()["passage"]()
+    same pixels (PNG is lossless: only the compression differs), in not much more room: lines
+    over transparent pixels (06) and an image that changes (07's design map)."""
+    d = _dashboards()[name]()
     canvas = d.fig.canvas
     canvas.syncing_data_url = False
     canvas.send_binary = lambda png: None
     canvas.draw()
-    control = d.controls["speed"]
+    control = d.controls[control]
+    size = {"matplotlib": 0, "railnb": 0}
     for k, state in enumerate(("full", "diff", "diff")):
         if k:
             control.value = control.value + 3 * control.step
@@ -145,8 +148,33 @@ def test_the_same_frames_as_matplotlibs(ipympl_backend):
             png = (FigureCanvasWebAggCore.get_diff_image(canvas) if method == "matplotlib"
                    else _frames.diff_image(canvas))
             frames[method] = (canvas._current_image_mode, np.asarray(Image.open(BytesIO(png))))
+            size[method] += len(png)
             assert canvas._png_is_old is False and canvas._force_full is False
             assert _frames.diff_image(canvas) is None  # nothing new drawn: no frame
         assert frames["matplotlib"][0] == frames["railnb"][0] == state
         assert np.array_equal(frames["matplotlib"][1], frames["railnb"][1])
+    assert size["railnb"] <= 1.5 * size["matplotlib"], size
     plt.close(d.fig)
+
+
+@pytest.mark.parametrize("shape", [(1, 1), (3, 7), (450, 800)])
+def test_png_holds_the_pixels_exactly(shape):
+    """railnb's PNG writer, decoded by Pillow: the same pixels, any size, any value (random
+    noise, runs of one colour, transparent runs as in a diff frame)."""
+    rng = np.random.default_rng(sum(shape))
+    rgba = rng.integers(0, 256, (*shape, 4), dtype=np.uint8)
+    rgba[: shape[0] // 2, : shape[1] // 3] = (255, 255, 255, 255)
+    rgba[shape[0] // 2:, shape[1] // 3:] = 0
+    smooth = np.add.outer(np.arange(shape[0]), np.arange(shape[1])).astype(np.uint8)
+    image = np.dstack([smooth, smooth // 2, 255 - smooth, np.full_like(smooth, 255)])
+    for picture in (rgba, image):  # mostly runs (no filter), a smooth image (Sub)
+        decoded = Image.open(BytesIO(_frames.png(picture)))
+        assert decoded.mode == "RGBA" and decoded.size == shape[::-1]
+        assert np.array_equal(np.asarray(decoded), picture)
+
+
+@pytest.mark.parametrize("bad", [np.zeros((4, 4, 3), np.uint8), np.zeros((4, 4, 4), np.float64),
+                                 np.zeros((0, 4, 4), np.uint8), np.zeros((4, 4), np.uint8)])
+def test_png_refuses_what_is_not_rgba_bytes(bad):
+    with pytest.raises(ValueError, match="rgba must be"):
+        _frames.png(bad)

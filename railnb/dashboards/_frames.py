@@ -4,14 +4,14 @@ After every draw or blit, ipympl (through Matplotlib's WebAgg core, whose
 ``get_diff_image`` it inherits) sends the browser a PNG of the whole canvas: in *diff* mode
 the pixels that changed since the last frame, every other pixel transparent, in *full* mode
 all of them (after a resize, or when a pixel is not opaque). Matplotlib encodes that PNG
-with Pillow's defaults, zlib level 6; at zlib level 1 with the run-length strategy
-(``compress_level=1, compress_type=Z_RLE``) the same frame costs less CPU at about the same
-size (mostly transparent pixels compress well either way). The browser benchmark measures the
-saving where a person feels it, as shipped against ``RAILNB_PLAIN_FRAMES=1``
-(``python -m benchmarks.run --only browser browser:plain-frames``;
-``benchmarks/results/browser/plain_frames.md``): the PNG of a key step took 1.64× less CPU
-(median over 106 sliders; notebook 06's 18 ms against 28), a key step 7 ms less kernel CPU
-and 8 ms less by the wall clock (medians), ≥ 10 ms by the wall clock on 47 sliders.
+with Pillow's defaults: zlib level 6, and for every row the best of PNG's five filters,
+found by trying them all (Pillow's adaptive filtering). :func:`png` writes the same pixels
+unfiltered, at zlib level 1: a frame's rows are mostly runs of one value (transparent pixels,
+a line's colour), which need no filter; skipping the trials saves most of the CPU, for
+somewhat larger frames. The browser benchmark measures both where a person feels them, as
+shipped against ``RAILNB_PLAIN_FRAMES=1`` (``python -m benchmarks.run --only browser
+browser:plain-frames``;
+``benchmarks/results/browser/plain_frames.md``).
 
 :func:`install` gives one canvas a ``get_diff_image`` that decides the mode and picks the
 pixels exactly as Matplotlib's does (3.8 to 3.11 share it line for line) and only encodes
@@ -25,20 +25,19 @@ tests decode both methods' frames over the same draws and blits and require the 
 from __future__ import annotations
 
 import os
+import struct
 import zlib
-from io import BytesIO
 
 import numpy as np
-from PIL import Image
 
-__all__ = ["NEEDS", "ENCODING", "install", "installed", "diff_image"]
+__all__ = ["NEEDS", "install", "installed", "diff_image", "png"]
 
 #: What :func:`diff_image` needs of the canvas: Matplotlib's WebAgg canvas keeps its frame state
 #: in the three private ones.
 NEEDS = ("_png_is_old", "_force_full", "_last_buff", "set_image_mode")
-#: Pillow's PNG options for a frame: fast zlib, run-length matching (long runs of one colour
-#: or of transparent pixels are what a figure's frames hold).
-ENCODING = {"compress_level": 1, "compress_type": zlib.Z_RLE}
+#: zlib's compression level for a frame: its fastest. [-]
+LEVEL = 1
+_SIGNATURE = b"\x89PNG\r\n\x1a\n"
 _ENV = "RAILNB_PLAIN_FRAMES"
 
 
@@ -79,7 +78,26 @@ def diff_image(canvas):
     canvas._last_buff = buff.copy()
     canvas._force_full = False
     canvas._png_is_old = False
-    data = output.view(dtype=np.uint8).reshape((*output.shape, 4))
-    with BytesIO() as png:
-        Image.fromarray(data).save(png, format="png", **ENCODING)
-        return png.getvalue()
+    return png(output.view(dtype=np.uint8).reshape((*output.shape, 4)))
+
+
+def png(rgba) -> bytes:
+    """A PNG of ``rgba`` (height × width × 4, uint8): 8-bit RGBA, no row filtered,
+    compressed by zlib at :data:`LEVEL`."""
+    rgba = np.asarray(rgba)
+    if rgba.dtype != np.uint8 or rgba.ndim != 3 or rgba.shape[2] != 4 or 0 in rgba.shape[:2]:
+        raise ValueError(f"rgba must be a non-empty height × width × 4 array of uint8; got "
+                         f"{rgba.dtype} of shape {rgba.shape}")
+    height, width, _ = rgba.shape
+    rows = np.empty((height, 1 + 4 * width), np.uint8)
+    rows[:, 0] = 0  # each row's filter type: none
+    rows[:, 1:] = rgba.reshape(height, 4 * width)
+    deflate = zlib.compressobj(LEVEL)
+    data = deflate.compress(memoryview(rows).cast("B")) + deflate.flush()
+    header = struct.pack(">IIBBBBB", width, height, 8, 6, 0, 0, 0)  # 8 bits, RGBA, no interlace
+    return _SIGNATURE + _chunk(b"IHDR", header) + _chunk(b"IDAT", data) + _chunk(b"IEND", b"")
+
+
+def _chunk(kind: bytes, body: bytes) -> bytes:
+    """One PNG chunk: length, type, data, CRC of type and data."""
+    return struct.pack(">I", len(body)) + kind + body + struct.pack(">I", zlib.crc32(body, zlib.crc32(kind)))
