@@ -650,15 +650,26 @@ def _gain(w2, h, m, M, zeta, kind):
     return num / den
 
 
+#: Elements of the gain matrix (speeds × Ω grid) evaluated at a time, about 1 MB of float64:
+#: its temporaries then stay in the processor's cache. Over 96 speeds at once the same sums
+#: took 4-8× as long (benchmarks: the random-track dashboard's σ sweep).
+_BLOCK = 2**17
+
+
 def _variance(sp: Spectrum, band, speed, h, m, M, zeta, kind):
-    """∫ gain(VΩ) S(Ω) dΩ on a log grid in Ω (Simpson), broadcasting over the parameters;
-    one matrix-vector product with the cached weights."""
+    """∫ gain(VΩ) S(Ω) dΩ on a log grid in Ω (Simpson), broadcasting over the parameters:
+    one matrix-vector product with the cached weights, :data:`_BLOCK` elements at a time."""
     omega2, q = _spectral_weights(sp, float(band[0]), float(band[1]))
-    shape = np.broadcast(speed, h, m, M, zeta).shape
-    expand = (Ellipsis, None)
-    h, m, M, zeta = (np.asarray(x, dtype=float)[expand] for x in (h, m, M, zeta))
-    w2 = np.asarray(speed, dtype=float)[expand] ** 2 * omega2
-    return np.broadcast_to(_gain(w2, h, m, M, zeta, kind) @ q, shape)
+    params = np.broadcast_arrays(*(np.asarray(x, dtype=float) for x in (speed, h, m, M, zeta)))
+    shape = params[0].shape
+    flat = [x.ravel() for x in params]
+    out = np.empty(flat[0].size)
+    rows = max(1, _BLOCK // omega2.size)
+    for start in range(0, out.size, rows):
+        block = slice(start, start + rows)
+        V, h_, m_, M_, zeta_ = (x[block, None] for x in flat)
+        out[block] = _gain(V * V * omega2, h_, m_, M_, zeta_, kind) @ q
+    return out.reshape(shape)
 
 
 def load_density(omega, spectrum: Spectrum, speed, h, m_nsm, m_track, damping_ratio, force="track"):
