@@ -267,3 +267,47 @@ def test_errata_table_links_every_notebook_that_exists():
         assert f'href="{e.notebook}.ipynb"' in text
         assert (root / f"{e.notebook}.ipynb").is_file(), e.notebook
     assert table_1_html().count("<tr>") == 9  # header + Table 1's eight columns
+
+
+def _shown(dashboard):
+    """What a dashboard shows, apart from its axis limits (which depend on the way there):
+    the read-out, the warning, and the data of every line, image and filled area."""
+    data = []
+    for ax in dashboard.fig.axes:
+        data += [np.asarray(line.get_xydata(), dtype=float) for line in ax.get_lines()]
+        data += [np.asarray(image.get_array()) for image in ax.get_images()]
+        data += [path.vertices for coll in ax.collections for path in coll.get_paths()]
+    return dashboard.readout.value, dashboard.message.value, data
+
+
+def test_a_dashboard_moved_about_shows_what_a_new_one_shows(make_dashboard):
+    """The results a dashboard keeps between moves (its memos, by what they depend on) never
+    show a stale value: after every slider has moved, and some back, it shows what a new
+    dashboard set to the same values shows."""
+    moved = make_dashboard()
+    sliders = [(name, c) for name, c in moved.controls.items() if getattr(c, "step", None)]
+    for name, control in sliders:
+        control.value = min(control.value + 3 * control.step, control.max)
+    for name, control in sliders[::2]:
+        control.value = max(control.value - control.step, control.min)
+    fresh = make_dashboard()
+    fresh.set(**moved.values())
+    text, warning, data = _shown(moved)
+    text_new, warning_new, data_new = _shown(fresh)
+    assert text == text_new and warning == warning_new
+    assert len(data) == len(data_new)
+    for a, b in zip(data, data_new):
+        np.testing.assert_array_equal(a, b)
+
+
+def test_a_memo_computes_once_per_key_and_forgets_when_full():
+    from railnb.dashboards._base import Memo
+
+    calls = []
+    memo = Memo(size=2)
+    compute = lambda k: memo(k, lambda: calls.append(k) or k * 10)  # noqa: E731
+    assert [compute(1), compute(1), compute(2), compute(1)] == [10, 10, 20, 10]
+    assert calls == [1, 2]
+    compute(3)  # full: forgets 1 and 2
+    compute(1)
+    assert calls == [1, 2, 3, 1]

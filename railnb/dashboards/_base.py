@@ -42,7 +42,7 @@ from matplotlib.transforms import Bbox
 from . import _frames
 from ._extents import AxesExtents
 
-__all__ = ["slider", "choice", "Dashboard"]
+__all__ = ["slider", "choice", "Memo", "Dashboard"]
 
 # The label's width is set by the dashboard's style sheet (the widest label of the
 # dashboard, measured in the browser); "initial" (its text's width) where that is missing.
@@ -91,6 +91,27 @@ def choice(description, options, value=None, *, tooltip=""):
     kwargs = {} if value is None else {"value": value}
     return widgets.Dropdown(options=options, description=description, style=dict(_STYLE),
                             tooltip=tooltip, **kwargs)
+
+
+class Memo:
+    """Results a dashboard keeps between slider moves, by key: the values they depend on.
+
+    ``memo(key, compute)`` is the result for ``key``, computed by ``compute()`` the first
+    time; a slider that does not change the key finds it again. When :attr:`size` results are
+    held the memo forgets them all (a dashboard moves through its sliders' grid, and the few
+    recent results are the ones a step back finds).
+    """
+
+    def __init__(self, size: int = 16):
+        self.size = size
+        self._results: dict = {}
+
+    def __call__(self, key, compute):
+        if key not in self._results:
+            if len(self._results) >= self.size:
+                self._results.clear()
+            self._results[key] = compute()
+        return self._results[key]
 
 
 @contextmanager

@@ -20,7 +20,7 @@ import numpy as np
 
 from .. import defect, design, dynamics, shock_spectrum, units
 from ..presets import CASE_STUDY
-from ._base import Dashboard, slider
+from ._base import Dashboard, Memo, slider
 from ._controls import defect_sliders, layer_sliders, mass_sliders, track_state, wheel_load_slider
 
 __all__ = ["ConclusionsDashboard", "VARIANTS", "BED_LAYERS", "SPEEDS_KMH", "CONTACT_SPEEDS_KMH",
@@ -87,6 +87,7 @@ class ConclusionsDashboard(Dashboard):
             **mass_sliders(case),
             "Q": wheel_load_slider(case),
         }
+        self._curves = Memo(size=4)
         super().__init__()
 
     def build(self):
@@ -143,9 +144,7 @@ class ConclusionsDashboard(Dashboard):
         against speed. Cached on everything but the speed, which only moves the markers."""
         v = self.values()
         key = tuple(v[k] for k in sorted(v) if k != "speed")
-        if getattr(self, "_curves_key", None) != key:
-            self._curves_key, self._curves = key, self._compute_curves(v)
-        return self._curves
+        return self._curves(key, lambda: self._compute_curves(v))
 
     def _compute_curves(self, v):
         lam, alpha, Q = v["wavelength"], units.mm_to_m(v["sagitta"]), units.kn_to_n(v["Q"])

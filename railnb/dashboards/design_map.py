@@ -21,7 +21,7 @@ import numpy as np
 
 from .. import design, units, winkler
 from ..presets import CASE_STUDY
-from ._base import Dashboard, slider
+from ._base import Dashboard, Memo, slider
 from ._controls import defect_sliders, fmt, layer_sliders, mass_sliders, track_state, wheel_load_slider
 from ..export import grid_table
 
@@ -101,6 +101,9 @@ class DesignMapDashboard(Dashboard):
             **mass_sliders(case),
             "Q": wheel_load_slider(case),
         }
+        # The map and the load curves, by what they depend on: the speed moves neither, the
+        # wavelength and the cant deficiency not the map.
+        self._maps, self._loads = Memo(size=4), Memo(size=4)
         super().__init__()
 
     # -- figure -------------------------------------------------------------------------
@@ -184,6 +187,11 @@ class DesignMapDashboard(Dashboard):
             cant_deficiency=units.mm_to_m(v["cant_deficiency"]), force=force, fast=force == "track",
         )
 
+    def _coloured_map(self, ts):
+        """F_max/Q on the map [%] and its pixels (RGBA bytes)."""
+        percent = 100.0 * self.ratio_map(ts)
+        return percent, self._rgba(percent)
+
     def _rgba(self, percent):
         """The RGBA bytes Matplotlib would draw for ``percent`` with the image's LogNorm and
         colour map: the same arithmetic as ``LogNorm`` and ``Colormap.__call__``, in the same
@@ -217,16 +225,17 @@ class DesignMapDashboard(Dashboard):
     def update(self):
         v = self.values()
         ts = self.track()
-        self.percent = 100.0 * self.ratio_map(ts)
-        self.image.set_data(self._rgba(self.percent))
+        key = (ts, v["sagitta"], v["Q"])
+        self.percent, rgba = self._maps(key, lambda: self._coloured_map(ts))
+        self.image.set_data(rgba)
 
         lam = self.wavelength
         v_star = units.ms_to_kmh(design.resonance_speed(lam, ts.h, ts.m_nsm, ts.m_track))
         self.critical.set_data(v_star, lam)
         self.marker.set_data([v["speed"]], [v["wavelength"]])
 
-        parts = self.total_load(ts)
-        contact = self.total_load(ts, "contact")
+        parts, contact = self._loads((*key, v["wavelength"], v["cant_deficiency"]),
+                                     lambda: (self.total_load(ts), self.total_load(ts, "contact")))
         x = self.load_speed_kmh
         base = parts.static
         self.static_fill.set_verts(_band(x, np.zeros_like(x), base / 1e3))

@@ -14,7 +14,7 @@ import numpy as np
 
 from .. import defect, shock_spectrum, units
 from ..presets import CASE_STUDY
-from ._base import Dashboard, slider
+from ._base import Dashboard, Memo, slider
 from ._controls import (
     fmt,
     layer_sliders,
@@ -83,7 +83,7 @@ class PassageDashboard(Dashboard):
             **layer_sliders(case),
             **mass_sliders(case),
         }
-        self._spectra = {}
+        self._spectra = Memo()
         super().__init__()
 
     # -- figure -------------------------------------------------------------------------
@@ -227,19 +227,12 @@ class PassageDashboard(Dashboard):
 
     def live_spectrum(self, zeta):
         """The deflection's spectrum on :data:`SPECTRUM_N` for ζ (cached)."""
-        return self._cached(("y", zeta), lambda: shock_spectrum.shock_spectrum(SPECTRUM_N, zeta))
+        return self._spectra(("y", zeta), lambda: shock_spectrum.shock_spectrum(SPECTRUM_N, zeta))
 
     def contact_spectrum(self, zeta, mass_ratio):
         """The contact force's spectrum P/F₀ on :data:`SPECTRUM_N` for ζ and m_NSM/M (cached)."""
-        return self._cached(("P", zeta, mass_ratio),
+        return self._spectra(("P", zeta, mass_ratio),
                             lambda: shock_spectrum.force_spectrum(SPECTRUM_N, zeta, mass_ratio))
-
-    def _cached(self, key, compute):
-        if key not in self._spectra:
-            if len(self._spectra) >= 16:
-                self._spectra.clear()
-            self._spectra[key] = compute()
-        return self._spectra[key]
 
     def update(self):
         s = self.state()

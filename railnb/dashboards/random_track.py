@@ -39,7 +39,7 @@ from scipy.integrate import cumulative_trapezoid
 
 from .. import dynamics, irregularity, methods, units
 from ..presets import CASE_STUDY
-from ._base import Dashboard, choice, slider
+from ._base import Dashboard, Memo, choice, slider
 from ._controls import fmt, layer_sliders, mass_sliders, speed_slider, track_state, wheel_load_slider
 
 __all__ = [
@@ -80,15 +80,6 @@ def _default_wavelength(case) -> float:
     return float(2.5 * case.natural_period * units.kmh_to_ms(300.0))
 
 
-def _cached(cache: dict, key, compute, size=16):
-    """cache[key], computed by ``compute()`` the first time; the cache is emptied when full."""
-    if key not in cache:
-        if len(cache) >= size:
-            cache.clear()
-        cache[key] = compute()
-    return cache[key]
-
-
 def _grid_low(value, low, step):
     """The lower bound, raised by less than one step, that puts ``value`` on low + k·step
     (as :func:`._base.slider` does for a preset)."""
@@ -111,10 +102,10 @@ class RandomTrackDashboard(Dashboard):
 
     def __init__(self, case=CASE_STUDY):
         self.case = case
-        self._profiles: dict = {}
+        self._profiles = Memo(size=8)
         self._sweep_key = None
         # Small caches of what the sliders do not change, keyed by what they depend on.
-        self._responses, self._sigma_sweeps = {}, {}
+        self._responses, self._sigma_sweeps = Memo(), Memo()
         spectrum = irregularity.SPECTRA[DEFAULT_SPECTRUM]
         short, long_ = _band_range(spectrum, "short"), _band_range(spectrum, "long")
         lo, hi = spectrum.wavelength_band
@@ -220,8 +211,8 @@ class RandomTrackDashboard(Dashboard):
             s = self.state()
         name = s["spectrum"].name if name is None else name
         band = s["band"] if band is None else band
-        return _cached(self._profiles, (name, band), lambda: irregularity.random_profile(
-            irregularity.SPECTRA[name], PROFILE_LENGTH, PROFILE_SPACING, seed=PROFILE_SEED, band=band), size=8)
+        return self._profiles((name, band), lambda: irregularity.random_profile(
+            irregularity.SPECTRA[name], PROFILE_LENGTH, PROFILE_SPACING, seed=PROFILE_SEED, band=band))
 
     # -- the figure, once ------------------------------------------------------------------------
     def build(self):
@@ -332,7 +323,7 @@ class RandomTrackDashboard(Dashboard):
         track_args = self._track_args(s)
         # Flipping between spectra finds its earlier answers.
         key = (s["spectrum"].name, s["band"], s["speed"], *track_args)
-        F, P, sigma, sigma_contact = _cached(self._responses, key, lambda: (
+        F, P, sigma, sigma_contact = self._responses(key, lambda: (
             *irregularity.force_increment(p.eta, PROFILE_SPACING, s["speed"], *track_args,
                                           force=("track", "contact")),
             irregularity.load_std(s["spectrum"], s["speed"], *track_args, band=s["band"]),
@@ -366,7 +357,7 @@ class RandomTrackDashboard(Dashboard):
         key = (s["spectrum"].name, s["band"], *track_args)
         V = units.kmh_to_ms(SPEED_GRID_KMH)
         # σ(V) depends on the spectrum, the band and the track, not on k_σ or the dip.
-        sigma = _cached(self._sigma_sweeps, key, lambda: tuple(
+        sigma = self._sigma_sweeps(key, lambda: tuple(
             irregularity.load_std(s["spectrum"], V, *track_args, band=s["band"], force=force)
             for force in irregularity.FORCES))
         out = self._methods(s, V, sigma)
