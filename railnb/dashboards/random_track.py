@@ -105,7 +105,7 @@ class RandomTrackDashboard(Dashboard):
         self._profiles = Memo(size=8)
         self._sweep_key = None
         # Small caches of what the sliders do not change, keyed by what they depend on.
-        self._responses, self._sigma_sweeps = Memo(), Memo()
+        self._responses, self._sigma_sweeps, self._dip_forces = Memo(), Memo(), Memo()
         spectrum = irregularity.SPECTRA[DEFAULT_SPECTRUM]
         short, long_ = _band_range(spectrum, "short"), _band_range(spectrum, "long")
         lo, hi = spectrum.wavelength_band
@@ -377,9 +377,13 @@ class RandomTrackDashboard(Dashboard):
         angle = methods.equivalent_dip_angle(s["sagitta"], s["wavelength"])
         dip = (V, s["wavelength"], s["sagitta"], s["h"], s["m_nsm"], s["m_track"])
         k = s["coverage"]
+        # The isolated dip's forces (undamped) do not depend on the spectrum, its band, ζ or Q.
+        key = (np.asarray(V).tobytes(), *dip[1:])
+        defect, defect_contact = self._dip_forces(key, lambda: (
+            dynamics.peak_track_force_increment(*dip), dynamics.peak_contact_force_increment(*dip)))
         return {
-            "defect": dynamics.peak_track_force_increment(*dip),
-            "defect_contact": dynamics.peak_contact_force_increment(*dip),
+            "defect": defect,
+            "defect_contact": defect_contact,
             "random": irregularity.design_load_increment(sigma[0], k),
             "random_contact": irregularity.design_load_increment(sigma[1], k),
             "eisenmann": k * s["q"] * methods.eisenmann_speed_factor(V, extrapolate=True) * s["Q"],
