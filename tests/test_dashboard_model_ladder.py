@@ -10,7 +10,9 @@ computes now. Beam-model runs are kept few and fast (high speeds, short dips): ~
 import asyncio
 import dataclasses
 import math
+import os
 import re
+import signal
 from pathlib import Path
 
 import matplotlib.pyplot as plt
@@ -305,3 +307,12 @@ def test_shipped_map_is_what_its_script_computes_now():
     for (j, i), V, lam in zip(cells, speeds, lams):
         again = model_ladder.increment_map([V], [lam], data.sagitta, max_workers=1).ratio[0, 0]
         assert again == pytest.approx(data.ratio[i, j], rel=1e-6), (V, lam)
+
+
+@pytest.mark.skipif(not hasattr(os, "nice"), reason="os.nice is Unix's (the initializer skips it elsewhere)")
+def test_workers_ignore_interrupts_and_yield_to_the_kernel():
+    """The beam model's worker processes leave Ctrl-C to the kernel and run at a lower
+    priority (a slider step a person makes comes first)."""
+    pool = model_ladder._pool()
+    assert pool.submit(os.nice, 0).result(timeout=120) == min(os.nice(0) + _ladder_runs.NICENESS, 19)
+    assert pool.submit(signal.getsignal, signal.SIGINT).result(timeout=120) is signal.SIG_IGN

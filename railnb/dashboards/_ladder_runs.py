@@ -85,9 +85,23 @@ def run_part(job, part, time_step=None):
     return result, time.perf_counter() - start
 
 
-def ignore_interrupts():
-    """A worker's initializer: the kernel's interrupt (Ctrl-C, a notebook's ■) is for the
-    kernel, not for a run in the background; the dashboard drops what it no longer needs."""
+#: How much lower a worker process's scheduling priority is than the kernel's (Unix ``nice``).
+#: The beam model runs for about a second after the sliders rest; at the kernel's priority,
+#: on a machine with as many cores as the browser, the server and the kernel keep busy, it
+#: slowed the next slider step a person makes. Niced, it takes what they leave. [-]
+NICENESS = 10
+
+
+def worker_init():
+    """A worker process's initializer: the kernel's interrupt (Ctrl-C, a notebook's ■) is for
+    the kernel, not for a run in the background (the dashboard drops what it no longer
+    needs); and the worker yields the processor to the kernel and the browser
+    (:data:`NICENESS`, where the system has ``os.nice``)."""
+    import os
     import signal
 
     signal.signal(signal.SIGINT, signal.SIG_IGN)
+    try:
+        os.nice(NICENESS)
+    except (AttributeError, OSError):  # no os.nice (Windows), or not allowed: as it was
+        pass

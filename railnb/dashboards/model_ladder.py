@@ -29,8 +29,9 @@ browser sends every value, and at the release nothing more. So a release is take
 what it looks like from the kernel: no control has moved for :data:`RELEASE_DELAY`
 seconds (a timer on the kernel's event loop, re-armed by every move). Then the beam
 model's two runs — over the dip, and on a perfect rail, the reference its increment is
-measured from — go to two worker processes (:data:`WORKERS`, started on first use), so
-that the kernel keeps redrawing the paper's curve while they run. Meanwhile
+measured from — go to two worker processes (:data:`WORKERS`, started on first use, at a
+lower priority than the kernel: :data:`._ladder_runs.NICENESS`), so that the kernel keeps
+redrawing the paper's curve while they run. Meanwhile
 :attr:`ModelLadderDashboard.beam_status` says so and the beam curves are drawn faint;
 a result for settings that have moved on is dropped, and the settings shown when the
 sliders next rest are computed. Without a running event loop (a script, the tests)
@@ -144,7 +145,7 @@ def _pool():
     global _POOL
     if _POOL is None:
         _POOL = ProcessPoolExecutor(max_workers=WORKERS, mp_context=multiprocessing.get_context("spawn"),
-                                    initializer=_ladder_runs.ignore_interrupts)
+                                    initializer=_ladder_runs.worker_init)
     return _POOL
 
 
