@@ -84,6 +84,7 @@ class PassageDashboard(Dashboard):
             **mass_sliders(case),
         }
         self._spectra = Memo()
+        self._shapes = Memo()  # the normalised results by (n, ζ, m_NSM/M)
         super().__init__()
 
     # -- figure -------------------------------------------------------------------------
@@ -202,21 +203,10 @@ class PassageDashboard(Dashboard):
                "F0": alpha * ts.h * r, "speed": V, "wavelength": lam}
         if n > defect.N_MAX:
             return out
-        out["y"] = defect.passage(PASSAGE_MU, n, zeta)
-        out["eq10"] = defect.response(_EQ10_MU, n)
-        out["primary"] = shock_spectrum.primary_peaks(n, zeta)
-        out["residual"] = shock_spectrum.residual_peaks(n, zeta)
-        out["table_1"] = defect.peak_response(n)[0]
-        mu = FORCE_MU[_ON]
-        track_force = np.zeros(FORCE_MU.size)
-        contact = np.zeros(FORCE_MU.size)
-        track_force[_ON] = defect.track_force(mu, n, zeta)
-        contact[_ON] = defect.contact_force(mu, n, r, zeta)  # μ = 1 on the defect...
-        contact[_AFTER] = defect.contact_force(np.nextafter(1.0, 2.0), n, r, zeta)  # ...and just after
-        out["track_force"] = out["F0"] * track_force
-        out["contact_force"] = out["F0"] * contact
-        out["contact_spectrum_here"] = shock_spectrum.force_spectrum(n, zeta, r)
-        out["track_spectrum_here"] = shock_spectrum.force_spectrum(n, zeta, force="track")
+        shape = self._shapes((n, zeta, r), lambda: self._normalised(n, zeta, r))
+        out.update(shape)
+        out["track_force"] = out["F0"] * shape["track_force"]
+        out["contact_force"] = out["F0"] * shape["contact_force"]
         # The jump of P where the dip's curvature jumps: (m_TRACK/M)·F₀/(2n²).
         out["jump"] = (1.0 - r) / (2.0 * n * n) * out["F0"]
         # design.contact_loss_sagitta, from the spectrum just computed (the tests check the two agree):
@@ -224,6 +214,29 @@ class PassageDashboard(Dashboard):
         low = float(out["contact_spectrum_here"].overall_min)
         out["lift_sagitta"] = Q / (ts.h * r * -low) if low < 0.0 else np.inf
         return out
+
+    @staticmethod
+    def _normalised(n, zeta, r):
+        """What :meth:`state` shows in the normalised units, which only n, ζ and m_NSM/M set
+        (the sagitta and the wheel load only scale it): y, Eq. (10), the peaks, both forces
+        per F₀ and their spectra at n."""
+        mu = FORCE_MU[_ON]
+        track_force = np.zeros(FORCE_MU.size)
+        contact = np.zeros(FORCE_MU.size)
+        track_force[_ON] = defect.track_force(mu, n, zeta)
+        contact[_ON] = defect.contact_force(mu, n, r, zeta)  # μ = 1 on the defect...
+        contact[_AFTER] = defect.contact_force(np.nextafter(1.0, 2.0), n, r, zeta)  # ...and just after
+        return {
+            "y": defect.passage(PASSAGE_MU, n, zeta),
+            "eq10": defect.response(_EQ10_MU, n),
+            "primary": shock_spectrum.primary_peaks(n, zeta),
+            "residual": shock_spectrum.residual_peaks(n, zeta),
+            "table_1": defect.peak_response(n)[0],
+            "track_force": track_force,
+            "contact_force": contact,
+            "contact_spectrum_here": shock_spectrum.force_spectrum(n, zeta, r),
+            "track_spectrum_here": shock_spectrum.force_spectrum(n, zeta, force="track"),
+        }
 
     def live_spectrum(self, zeta):
         """The deflection's spectrum on :data:`SPECTRUM_N` for ζ (cached)."""
