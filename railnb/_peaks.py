@@ -296,7 +296,29 @@ def spline_y_max(n):
 #: Above this n the maximum is searched only in windows around μ = 0, ½ and 1.
 N_WINDOWS = 10.0
 PER_OSCILLATION = 16  # grid nodes per period of the fastest term, to bracket every extremum
-CHUNK = 2048
+CHUNK = 2048  # n searched at once, at most
+MAX_NODES = 1 << 21  # grid nodes (rows of n × nodes of μ) evaluated at once, at most
+
+
+def grid_points(n_top):
+    """Nodes of a grid over the defect that brackets every extremum for n up to ``n_top``:
+    :data:`PER_OSCILLATION` per period of the fastest term, over ⌈n_top⌉ + 2 periods."""
+    return int(PER_OSCILLATION * (np.ceil(n_top) + 2)) + 1
+
+
+def grouped_search(params, rows, kernel):
+    """(max, μ at the max) over [0, 1] of kernel(μ, *params) for the ``rows`` of the 1-D
+    ``params`` (n first): one bracketing grid per group of similar n (:func:`similar_n`,
+    :func:`grid_points` of the group's largest n), searched in chunks of at most
+    :data:`CHUNK` n and :data:`MAX_NODES` nodes (:func:`peak_on_grid`)."""
+    n = params[0][rows]
+    peak, where = np.empty(rows.size), np.empty(rows.size)
+    for group in similar_n(n):
+        size = max(1, min(CHUNK, MAX_NODES // grid_points(n[group[-1]])))
+        for part in np.array_split(group, -(-group.size // size)):
+            grid = np.linspace(0.0, 1.0, grid_points(n[part].max()))[None, :]
+            peak[part], where[part] = peak_on_grid(tuple(p[rows[part]] for p in params), grid, kernel)
+    return peak, where
 
 
 class GridMemo:
@@ -370,11 +392,7 @@ def maximum(n, kernel, *extra, margin=0.0):
     peak = np.empty_like(flat)
     where = np.empty_like(flat)
     small = np.flatnonzero(flat < N_WINDOWS)
-    for group in similar_n(flat[small]):
-        for idx in np.array_split(small[group], max(1, -(-group.size // CHUNK))):
-            points = int(PER_OSCILLATION * (np.ceil(flat[idx].max()) + 2)) + 1
-            grid = np.linspace(0.0, 1.0, points)[None, :]
-            peak[idx], where[idx] = peak_on_grid((flat[idx], *(e[idx] for e in extra)), grid, kernel)
+    peak[small], where[small] = grouped_search((flat, *extra), small, kernel)
     large = np.flatnonzero(flat >= N_WINDOWS)
     width = flat * margin  # windows of 2 + n·margin oscillations: sort so that a chunk shares one grid
     order = large[np.argsort(width[large], kind="stable")]

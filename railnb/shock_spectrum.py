@@ -109,10 +109,6 @@ def _inputs(n, damping_ratio):
 # -- the primary peaks: bracket on a grid, polish with Newton --------------------------------
 
 
-def _grid_points(n_top):
-    return int(16 * (np.ceil(n_top) + 2)) + 1
-
-
 _forced_on_grid = _peaks.GridMemo(_modes.forced)  # both signs' searches share the grid's y, y'
 
 
@@ -133,24 +129,14 @@ def _below_defect(mu, n, zeta, slopes=True):
 
 def _primary(n, zeta, sign, kernel=None, extra=()):
     """max of sign·v over [0, 1] of a kernel (default y) for n, ζ (and extra parameters),
-    in groups of n of about the same size (:func:`railnb._peaks.similar_n`), each sharing one
-    bracketing grid of 16 points per oscillation of its largest n (the search of
-    :func:`railnb.defect.peak_response`, :mod:`railnb._peaks`)."""
+    in groups of n of about the same size, each sharing one bracketing grid
+    (:func:`railnb._peaks.grouped_search`, the search of :func:`railnb.defect.peak_response`)."""
     if kernel is None:
         kernel = _on_defect if sign > 0 else _below_defect
-    flat = [p.ravel() for p in np.broadcast_arrays(n, zeta, *extra)]
-    flat_n = flat[0]
-    value = np.empty_like(flat_n)
-    where = np.empty_like(flat_n)
-    for group in _peaks.similar_n(flat_n):
-        points = _grid_points(flat_n[group[-1]])
-        size = max(1, min(2048, (1 << 21) // points))  # at most 2²¹ grid nodes at once
-        for idx in np.array_split(group, -(-group.size // size)):
-            grid = np.linspace(0.0, 1.0, _grid_points(flat_n[idx[-1]]))[None, :]
-            best, value_where = _peaks.peak_on_grid(tuple(p[idx] for p in flat), grid, kernel)
-            value[idx], where[idx] = sign * best, value_where
+    flat = tuple(p.ravel() for p in np.broadcast_arrays(n, zeta, *extra))
+    best, where = _peaks.grouped_search(flat, np.arange(flat[0].size), kernel)
     shape = np.broadcast(n, zeta, *extra).shape
-    return value.reshape(shape) + 0.0, where.reshape(shape)
+    return (sign * best).reshape(shape) + 0.0, where.reshape(shape)
 
 
 def primary_peaks(n, damping_ratio=0.0):
