@@ -152,7 +152,7 @@ def test_busy_state_headless(dash):
     dash.set(speed=FAST["speed"] - 10)
     assert dash.beam_state == "stale" and "out of date" in dash.beam_status.value
     assert dash.beam_contact.get_alpha() < 0.5
-    current_rows, stale_rows = None, dash.readout_rows()
+    stale_rows = dash.readout_rows()
     assert "railnb-last-result" in dash.readout.value
     dash.set(speed=FAST["speed"])
     current_rows = dash.readout_rows()

@@ -169,7 +169,7 @@ def test_png_holds_the_pixels_exactly(shape):
     rgba[shape[0] // 2:, shape[1] // 3:] = 0
     smooth = np.add.outer(np.arange(shape[0]), np.arange(shape[1])).astype(np.uint8)
     image = np.dstack([smooth, smooth // 2, 255 - smooth, np.full_like(smooth, 255)])
-    for picture in (rgba, image):  # mostly runs (no filter), a smooth image (Sub)
+    for picture in (rgba, image):  # noise with runs of one value, a smooth image
         decoded = Image.open(BytesIO(_frames.png(picture)))
         assert decoded.mode == "RGBA" and decoded.size == shape[::-1]
         assert np.array_equal(np.asarray(decoded), picture)

@@ -69,7 +69,7 @@ from matplotlib.collections import PolyCollection
 from .. import design, export, interaction, model_comparison, track, units, winkler
 from ..presets import CASE_STUDY, LAYER_NAMES
 from . import _ladder_runs
-from ._base import Dashboard, slider
+from ._base import Dashboard, Memo, slider
 from ._controls import defect_sliders, fmt, layer_sliders, mass_sliders, wheel_load_slider
 
 __all__ = [
@@ -284,7 +284,8 @@ class ModelLadderDashboard(Dashboard):
         self.beam_timings: list[float] = []
         self._timer = None
         self._task = None
-        self._track_cache = self._job_cache = self._winkler_cache = (None, None)
+        # the last track, job and Winkler curves, by what they depend on
+        self._tracks, self._jobs, self._winkler = Memo(size=1), Memo(size=1), Memo(size=1)
         self._beam_drawn = None  # (the result drawn, whether it was current)
         self.beam = self.comparison = None
         self._set_beam(_compute_here(self.job()))
@@ -296,11 +297,8 @@ class ModelLadderDashboard(Dashboard):
         """The :class:`~railnb.interaction.DiscreteTrack` of the layer and m₀ sliders."""
         v = self.values()
         layers = tuple(float(units.kn_per_mm_to_n_per_m(v[name])) for name in LAYER_NAMES)
-        key = (layers, v["m0"])
-        if self._track_cache[0] != key:
-            case = dataclasses.replace(self.case, layers=layers, m0=v["m0"])
-            self._track_cache = (key, interaction.DiscreteTrack.from_case(case))
-        return self._track_cache[1]
+        return self._tracks((layers, v["m0"]), lambda: interaction.DiscreteTrack.from_case(
+            dataclasses.replace(self.case, layers=layers, m0=v["m0"])))
 
     def wheel(self):
         """The :class:`~railnb.interaction.Wheel` of the mass, load and suspension sliders."""
@@ -314,14 +312,10 @@ class ModelLadderDashboard(Dashboard):
     def job(self):
         """What the beam model is asked at the sliders' settings (the key of what is shown)."""
         v = self.values()
-        key = tuple(v.values())
-        if self._job_cache[0] != key:
-            job = _ladder_runs.BeamJob(
-                _ladder_runs.track_keywords(self.track()), _ladder_runs.wheel_keywords(self.wheel()),
-                float(units.kmh_to_ms(v["speed"])), float(v["wavelength"]),
-                float(units.mm_to_m(v["sagitta"])), AFTER)
-            self._job_cache = (key, job)
-        return self._job_cache[1]
+        return self._jobs(tuple(v.values()), lambda: _ladder_runs.BeamJob(
+            _ladder_runs.track_keywords(self.track()), _ladder_runs.wheel_keywords(self.wheel()),
+            float(units.kmh_to_ms(v["speed"])), float(v["wavelength"]),
+            float(units.mm_to_m(v["sagitta"])), AFTER))
 
     def state(self):
         """Everything drawn and read out, in SI (the paper's model and the Winkler rail)."""
@@ -345,10 +339,9 @@ class ModelLadderDashboard(Dashboard):
         zeta_w = c / (2 * math.sqrt(k * t.rail_mass))
         rail = (t.E, t.J, t.rail_mass, k, c)
         w_static = winkler.deflection(0.0, 0.0, 1.0, *rail)
-        if self._winkler_cache[0] != zeta_w:  # the curves over V/c_cr depend on ζ_W alone
-            under = winkler.deflection(0.0, WINKLER_SPEED_RATIO * c_cr, 1.0, *rail) / w_static
-            self._winkler_cache = (zeta_w, (under, winkler.dynamic_amplification(WINKLER_SPEED_RATIO, zeta_w)))
-        under, peak = self._winkler_cache[1]
+        under, peak = self._winkler(zeta_w, lambda: (  # the curves over V/c_cr depend on ζ_W alone
+            winkler.deflection(0.0, WINKLER_SPEED_RATIO * c_cr, 1.0, *rail) / w_static,
+            winkler.dynamic_amplification(WINKLER_SPEED_RATIO, zeta_w)))
         return {
             "values": v, "track": t, "wheel": w, "one_dof": one, "speed": V, "wavelength": lam,
             "sagitta": alpha, "load": Q, "n": lam / (V * one.natural_period), "s": s,
