@@ -9,7 +9,7 @@ equation of motion itself.
 
 The strategy, from robust to fast:
 
-1. **Robust search** (:func:`maximum`, :func:`peak_on_grid`). For n < 10 a grid over the
+1. **Robust search** (:func:`maximum`, :func:`search`). For n < 10 a grid over the
    defect with 16 nodes per oscillation brackets every local maximum and the ends; each
    discrete maximum starts a safeguarded Newton iteration on v' (:func:`newton`: a step
    leaving the bracket is replaced by bisection), and the largest polished value wins.
@@ -309,16 +309,19 @@ def grid_points(n_top):
 def grouped_search(params, rows, kernel):
     """(max, μ at the max) over [0, 1] of kernel(μ, *params) for the ``rows`` of the 1-D
     ``params`` (n first): one bracketing grid per group of similar n (:func:`similar_n`,
-    :func:`grid_points` of the group's largest n), searched in chunks of at most
-    :data:`CHUNK` n and :data:`MAX_NODES` nodes (:func:`peak_on_grid`)."""
+    :func:`grid_points` of the group's largest n), evaluated in chunks of at most
+    :data:`CHUNK` n and :data:`MAX_NODES` nodes, and the candidates of all of them polished
+    together (:func:`search`)."""
     n = params[0][rows]
-    peak, where = np.empty(rows.size), np.empty(rows.size)
+    if not rows.size:
+        return np.empty(0), np.empty(0)
+    pieces = []
     for group in similar_n(n):
         size = max(1, min(CHUNK, MAX_NODES // grid_points(n[group[-1]])))
         for part in np.array_split(group, -(-group.size // size)):
-            grid = np.linspace(0.0, 1.0, grid_points(n[part].max()))[None, :]
-            peak[part], where[part] = peak_on_grid(tuple(p[rows[part]] for p in params), grid, kernel)
-    return peak, where
+            pieces.append((rows[part], np.linspace(0.0, 1.0, grid_points(n[part].max()))[None, :]))
+    peak, where = search(params, pieces, kernel)
+    return peak[rows], where[rows]
 
 
 class GridMemo:
@@ -396,59 +399,70 @@ def maximum(n, kernel, *extra, margin=0.0):
     large = np.flatnonzero(flat >= N_WINDOWS)
     width = flat * margin  # windows of 2 + n·margin oscillations: sort so that a chunk shares one grid
     order = large[np.argsort(width[large], kind="stable")]
+    pieces = []
     for idx in np.array_split(order, max(1, -(-order.size // CHUNK))):
         if idx.size:
-            nn = flat[idx]
-            w = (2.0 + width[idx, None]) / nn[:, None]  # half-width of each window
+            w = (2.0 + width[idx, None]) / flat[idx, None]  # half-width of each window
             steps = int(np.ceil(4 * PER_OSCILLATION * (1.0 + width[idx].max() / 2.0)))
             u = np.linspace(0.0, 1.0, steps + 1)[None, :]
-            params = (nn, *(e[idx] for e in extra))
-            best, at = None, None
-            for grid in (u * w, 0.5 - w + 2.0 * u * w, 1.0 - w + u * w):
-                value, mu = peak_on_grid(params, np.clip(grid, 0.0, 1.0), kernel)
-                if best is None:
-                    best, at = value, mu
-                else:
-                    better = value > best
-                    best, at = np.where(better, value, best), np.where(better, mu, at)
-            peak[idx], where[idx] = best, at
+            pieces += [(idx, np.clip(grid, 0.0, 1.0)) for grid in (u * w, 0.5 - w + 2.0 * u * w, 1.0 - w + u * w)]
+    if pieces:
+        best, at = search((flat, *extra), pieces, kernel)
+        peak[large], where[large] = best[large], at[large]
     return peak.reshape(n.shape), where.reshape(n.shape)
 
 
-def peak_on_grid(params, grid, kernel):
-    """Maxima of kernel(μ, *params) for rows of 1-D params, each over its row of ``grid``
-    (or one shared row).
+def candidates(params, rows, grid, kernel):
+    """The local maxima of kernel(μ, *params) on ``grid`` (a row of μ for each of ``rows``,
+    or one row for all), as (row, start, lo, hi, node, node value).
 
-    Every discrete local maximum of the grid (ends included) starts a safeguarded
-    Newton iteration on the slope, kept inside its bracket of neighbouring nodes; the
-    largest polished value of each row wins.
+    Every discrete local maximum of a row (ends included) brackets a maximum between its
+    neighbouring nodes (lo, hi). Newton starts from the vertex of the parabola through the
+    three nodes (an end node: from itself), about one step nearer than the node.
     """
-    size = params[0].size
-    grid = np.broadcast_to(grid, (size, grid.shape[1]))
+    grid = np.broadcast_to(grid, (rows.size, grid.shape[1]))
     points = grid.shape[1]
-    Y = kernel(grid, *(p[:, None] for p in params), slopes=False)[0]
+    Y = kernel(grid, *(p[rows, None] for p in params), slopes=False)[0]
     padded = np.pad(Y, ((0, 0), (1, 1)), constant_values=-np.inf)
     is_max = (padded[:, 1:-1] >= padded[:, :-2]) & (padded[:, 1:-1] > padded[:, 2:])
-    rows, cols = np.nonzero(is_max)
-    rowparams = tuple(p[rows] for p in params)
-    lo = grid[rows, np.maximum(cols - 1, 0)]
-    hi = grid[rows, np.minimum(cols + 1, points - 1)]
-    x = newton(grid[rows, cols].copy(), rowparams, lo, hi, kernel)
+    local, cols = np.nonzero(is_max)
+    left, right = np.maximum(cols - 1, 0), np.minimum(cols + 1, points - 1)
+    node, lo, hi = grid[local, cols], grid[local, left], grid[local, right]
+    value, below, above = Y[local, cols], Y[local, left], Y[local, right]
+    with np.errstate(divide="ignore", invalid="ignore"):
+        s_lo, s_hi = (value - below) / (node - lo), (above - value) / (hi - node)
+        curvature = 2.0 * (s_hi - s_lo) / (hi - lo)
+        slope = (s_lo * (hi - node) + s_hi * (node - lo)) / (hi - lo)
+        bent = (cols > 0) & (cols < points - 1) & (curvature < 0.0)
+        step = np.where(bent, -slope / np.where(bent, curvature, -1.0), 0.0)
+    start = np.clip(node + step, lo, hi)
+    return rows[local], start, lo, hi, node, value
+
+
+def search(params, pieces, kernel):
+    """The maximum over μ, and where, of kernel(μ, *params) for the rows of the 1-D
+    ``params`` that ``pieces`` ((rows, grid) pairs, :func:`candidates`) cover; −inf and
+    NaN elsewhere.
+
+    The candidates of all pieces are polished together by one safeguarded Newton iteration
+    on the slope, each kept inside its bracket; a polished value is never worse than its
+    node. The largest value of each row wins; on a tie the first candidate (by piece, then
+    μ). (Every candidate is polished: the parabola's rise above its node is no bound on the
+    true one where the response changes fast against the grid — heavily damped, near
+    μ = 0 it was 7 times too small — so none can be dropped as too low to win.)
+    """
+    row, start, lo, hi, node, node_value = (
+        np.concatenate(a) for a in zip(*(candidates(params, rows, grid, kernel) for rows, grid in pieces)))
+    rowparams = tuple(p[row] for p in params)
+    x = newton(start, rowparams, lo, hi, kernel)
     value = kernel(x, *rowparams, slopes=False)[0]
-    # Never worse than the grid node we started from.
-    start_value = Y[rows, cols]
-    keep = start_value > value
-    value = np.where(keep, start_value, value)
-    x = np.where(keep, grid[rows, cols], x)
-    best = np.full(size, -np.inf)
-    np.maximum.at(best, rows, value)
-    winner = value >= best[rows]
-    mu_best = np.full(size, np.nan)
-    # The first μ among the winners of each row (rows are sorted, cols ascending).
-    first = np.flatnonzero(winner)
-    r = rows[first]
-    _, pick = np.unique(r, return_index=True)
-    mu_best[r[pick]] = x[first[pick]]
-    return best, mu_best
-
-
+    worse = node_value > value
+    value = np.where(worse, node_value, value)
+    x = np.where(worse, node, x)
+    best = np.full(params[0].size, -np.inf)
+    np.maximum.at(best, row, value)
+    where = np.full(params[0].size, np.nan)
+    first = np.flatnonzero(value >= best[row])
+    _, pick = np.unique(row[first], return_index=True)
+    where[row[first[pick]]] = x[first[pick]]
+    return best, where

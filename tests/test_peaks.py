@@ -65,3 +65,34 @@ def test_grid_memo_leaves_small_inputs_alone():
     for _ in range(3):
         memo(np.array([0.3, 0.7]), np.array([2.5, 2.5]), np.array([0.1, 0.1]))
     assert func.calls == 3
+
+
+def _parabola_kernel(mu, top, slopes=True):
+    """−(μ − top)²: its maximum is at ``top``."""
+    d = mu - top
+    return (-d * d,) if not slopes else (-d * d, -2.0 * d, np.full_like(d, -2.0))
+
+
+def test_candidates_start_newton_at_the_parabola_vertex_inside_the_bracket():
+    top = np.array([0.1234, 0.5, 0.95, 0.0, 1.0])
+    grid = np.linspace(0.0, 1.0, 17)[None, :]
+    row, start, lo, hi, node, value = _peaks.candidates((top,), np.arange(top.size), grid, _parabola_kernel)
+    assert row.tolist() == [0, 1, 2, 3, 4]  # one maximum each
+    assert np.all((lo <= start) & (start <= hi)) and np.all((lo <= node) & (node <= hi))
+    np.testing.assert_allclose(start[:3], top[:3], rtol=0, atol=1e-15)  # interior: the vertex itself
+    np.testing.assert_array_equal(start[3:], node[3:])  # an end node starts from itself
+
+
+def test_one_newton_for_all_pieces_equals_each_row_searched_alone():
+    """search() polishes the candidates of every grid at once; the maxima (and where) must be
+    those of every row searched on its own grid, for the damped contact force (both signs)."""
+    n = np.concatenate([np.geomspace(0.1, 9.9, 60), np.geomspace(10.0, 60.0, 12)])
+    zeta = np.full_like(n, 0.1)
+    r = np.full_like(n, 0.7)
+    margin = shock_spectrum._force_windows(zeta, n)
+    for kernel in (shock_spectrum._force_kernel, shock_spectrum._minus_force_kernel):
+        peak, where = _peaks.maximum(n, kernel, zeta, r, margin=margin)
+        for i in range(n.size):
+            alone, at = _peaks.maximum(n[i:i + 1], kernel, zeta[i:i + 1], r[i:i + 1], margin=margin[i:i + 1])
+            assert peak[i] == pytest.approx(alone[0], rel=1e-14, abs=1e-15)
+            assert where[i] == pytest.approx(at[0], abs=1e-12)
