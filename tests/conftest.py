@@ -79,6 +79,29 @@ def make_dashboard(request):
         plt.close(d.fig)
 
 
+@pytest.fixture
+def tiny_dashboard():
+    """A dashboard class with one slider ``a`` [m] and one line, whose export table is the
+    line's data: for the export machinery, apart from any physics."""
+    from railnb.dashboards._base import Dashboard, slider
+
+    class Tiny(Dashboard):
+        def __init__(self):
+            self.controls = {"a": slider("a [m]", 1.0, 0.0, 2.0, 0.1)}
+            super().__init__()
+
+        def build(self):
+            (self.line,) = self.fig.subplots().plot([0, 1], [0, 0])
+
+        def update(self):
+            self.line.set_ydata([0, self.values()["a"]])
+
+        def export_table(self):
+            return {"x": ("m", self.line.get_xdata()), "y": ("m", self.line.get_ydata())}
+
+    return Tiny
+
+
 @pytest.fixture(autouse=True)
 def _close_new_figures():
     """Close the figures a test opened (a module's shared dashboard, made before, stays):

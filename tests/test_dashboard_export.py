@@ -7,33 +7,17 @@ import matplotlib.pyplot as plt
 import pytest
 
 from railnb import export
-from railnb.dashboards._base import Dashboard, slider
 from railnb.dashboards._export import KINDS, export_row
 
 
-class _Tiny(Dashboard):
-    def __init__(self):
-        self.controls = {"a": slider("a [m]", 1.0, 0.0, 2.0, 0.1)}
-        super().__init__()
-
-    def build(self):
-        (self.line,) = self.fig.subplots().plot([0, 1], [0, 0])
-
-    def update(self):
-        self.line.set_ydata([0, self.values()["a"]])
-
-    def export_table(self):
-        return {"x": ("m", self.line.get_xdata()), "y": ("m", self.line.get_ydata())}
-
-
 @pytest.fixture
-def row(tmp_path, monkeypatch):
+def row(tmp_path, monkeypatch, tiny_dashboard):
     """The row of a tiny dashboard whose notebook folder is ``tmp_path / "notebook"``; what it
     sends to the browser is recorded in ``row.sent``."""
     base = tmp_path / "notebook"
     base.mkdir()
     monkeypatch.chdir(base)
-    d = _Tiny().set(a=1.7)
+    d = tiny_dashboard().set(a=1.7)
     r = export_row(d)
     sent = []
     monkeypatch.setattr(r.download, "send_file", lambda name, data, mime: sent.append((name, data, mime)))
@@ -46,8 +30,8 @@ def _files(folder):
     return sorted(p.relative_to(folder).as_posix() for p in folder.rglob("*"))
 
 
-def test_the_row_is_in_the_dashboards_widget():
-    d = _Tiny()
+def test_the_row_is_in_the_dashboards_widget(tiny_dashboard):
+    d = tiny_dashboard()
     r = d.widget.children[-1]
     assert [b.description for b in r.buttons] == ["CSV", "PNG", "SVG"] == [k.upper() for k in KINDS]
     assert r.download in r.children  # displayed, so that its browser side exists
@@ -58,7 +42,7 @@ def test_a_click_sends_the_file_to_the_browser_and_writes_nothing(row, tmp_path)
     for button in row.buttons:
         button.click()
     assert [(name, mime) for name, _, mime in row.sent] == [
-        ("_tiny.csv", "text/csv"), ("_tiny.png", "image/png"), ("_tiny.svg", "image/svg+xml")]
+        ("tiny.csv", "text/csv"), ("tiny.png", "image/png"), ("tiny.svg", "image/svg+xml")]
     name, data, _ = row.sent[0]
     assert data == export.csv_bytes(row.dashboard.export_table())
     assert data.decode().splitlines()[:3] == ["x,y", "m,m", "0.0,0.0"]
@@ -80,9 +64,9 @@ def test_saving_writes_below_the_notebooks_folder(row):
     row.save.value = True
     row.folder.value = "exports/today"
     row.buttons[0].click()
-    assert _files(row.base) == ["exports", "exports/today", "exports/today/_tiny.csv"]
-    assert (row.base / "exports/today/_tiny.csv").read_bytes() == row.sent[0][1]
-    assert "saved on the server as exports/today/_tiny.csv" in row.status.value
+    assert _files(row.base) == ["exports", "exports/today", "exports/today/tiny.csv"]
+    assert (row.base / "exports/today/tiny.csv").read_bytes() == row.sent[0][1]
+    assert "saved on the server as exports/today/tiny.csv" in row.status.value
 
 
 @pytest.mark.parametrize("folder", ["/tmp/railnb-absolute", "../outside", "a/../../outside", "link/sub"])
@@ -108,4 +92,4 @@ def test_what_the_row_echoes_is_escaped(row):
     row.folder.value = "<b>bold</b> & co"  # a legal folder name, shown escaped
     row.buttons[0].click()
     assert "<b>" not in row.status.value and "&lt;b&gt;bold&lt;/b&gt; &amp; co" in row.status.value
-    assert (row.base / "<b>bold</b> & co" / "_tiny.csv").is_file()
+    assert (row.base / "<b>bold</b> & co" / "tiny.csv").is_file()

@@ -8,7 +8,6 @@ from hypothesis import strategies as st
 from hypothesis.extra import numpy as hnp
 
 from railnb import export, shock_spectrum
-from railnb.dashboards._base import Dashboard, slider
 
 
 def test_csv_round_trip_keeps_names_units_and_values(tmp_path):
@@ -98,32 +97,17 @@ def test_save_figure_png_and_svg(tmp_path):
         export.save_figure(fig, tmp_path / "f.pdf")
 
 
-class _Tiny(Dashboard):
-    def __init__(self):
-        self.controls = {"a": slider("a [m]", 1.0, 0.0, 2.0, 0.1)}
-        super().__init__()
-
-    def build(self):
-        (self.line,) = self.fig.subplots().plot([0, 1], [0, 0])
-
-    def update(self):
-        self.line.set_ydata([0, self.values()["a"]])
-
-    def export_table(self):
-        return {"x": ("m", self.line.get_xdata()), "y": ("m", self.line.get_ydata())}
-
-
-def test_export_dashboard_writes_the_plotted_data(tmp_path):
-    d = _Tiny().set(a=1.7)
+def test_export_dashboard_writes_the_plotted_data(tmp_path, tiny_dashboard):
+    d = tiny_dashboard().set(a=1.7)
     paths = export.export_dashboard(d, tmp_path)
-    assert [p.name for p in paths] == ["_tiny.csv", "_tiny.png", "_tiny.svg"]
+    assert [p.name for p in paths] == ["tiny.csv", "tiny.png", "tiny.svg"]
     np.testing.assert_array_equal(export.read_csv(paths[0])["y"][1], [0.0, 1.7])
     with pytest.raises(ValueError, match="kinds"):
         export.export_dashboard(d, tmp_path, ("pdf",))
 
 
-def test_dashboards_without_a_table_keep_their_layout():
-    class Plain(_Tiny):
+def test_dashboards_without_a_table_keep_their_layout(tiny_dashboard):
+    class Plain(tiny_dashboard):
         def export_table(self):
             return {}
 
@@ -131,17 +115,17 @@ def test_dashboards_without_a_table_keep_their_layout():
     assert len(d.widget.children) == 2  # message, body: no export row
 
 
-def test_in_memory_files_equal_the_files_on_disk(tmp_path):
-    d = _Tiny().set(a=1.3)
+def test_in_memory_files_equal_the_files_on_disk(tmp_path, tiny_dashboard):
+    d = tiny_dashboard().set(a=1.3)
     csv_path, png_path, svg_path = export.export_dashboard(d, tmp_path)
     assert export.csv_bytes(d.export_table()) == csv_path.read_bytes()
     name, data, mime = export.dashboard_file(d, "csv")
-    assert (name, data, mime) == ("_tiny.csv", csv_path.read_bytes(), "text/csv")
+    assert (name, data, mime) == ("tiny.csv", csv_path.read_bytes(), "text/csv")
     name, data, mime = export.dashboard_file(d, "png")
-    assert name == "_tiny.png" and mime == "image/png" and data[:8] == b"\x89PNG\r\n\x1a\n"
+    assert name == "tiny.png" and mime == "image/png" and data[:8] == b"\x89PNG\r\n\x1a\n"
     assert png_path.read_bytes()[:8] == data[:8]
     name, data, mime = export.dashboard_file(d, "svg")
-    assert name == "_tiny.svg" and mime == "image/svg+xml" and b"<svg" in data[:400]
+    assert name == "tiny.svg" and mime == "image/svg+xml" and b"<svg" in data[:400]
     with pytest.raises(ValueError, match="kinds"):
         export.dashboard_file(d, "pdf")
     with pytest.raises(ValueError, match="'png' or 'svg'"):
