@@ -202,8 +202,10 @@ def stop(proc: subprocess.Popen) -> None:
             proc.wait(timeout=10)
 
 
-def start(name, cmd, home, root, port, token, ready_path, env=None) -> Server:
-    """Start ``cmd`` in ``root`` (its own session, log in ``home``), wait until it is ready."""
+@contextmanager
+def serving(name, cmd, home, root, port, token, ready_path, env=None):
+    """Start ``cmd`` in ``root`` (its own session, log in ``home``), wait until it is ready,
+    yield it as a :class:`Server`; stopped on exit."""
     log = home / f"{name}.log"
     with open(log, "wb") as fh:
         proc = subprocess.Popen(
@@ -218,10 +220,9 @@ def start(name, cmd, home, root, port, token, ready_path, env=None) -> Server:
     server = Server(name, f"http://127.0.0.1:{port}", token, root, log, proc)
     try:
         wait_ready(server, ready_path)
-    except BaseException:
+        yield server
+    finally:
         stop(proc)
-        raise
-    return server
 
 
 def _root_flag() -> list[str]:
@@ -253,11 +254,8 @@ def jupyterlab(root: Path, home: Path, *, extra_args=(), env=None):
         *_root_flag(),
         *extra_args,
     ]  # fmt: skip
-    server = start("jupyterlab", cmd, home, root, port, token, "/api/status", env)
-    try:
+    with serving("jupyterlab", cmd, home, root, port, token, "/api/status", env) as server:
         yield server
-    finally:
-        stop(server.proc)
 
 
 @contextmanager
@@ -274,11 +272,8 @@ def voila(root: Path, home: Path, *, env=None):
         f"--Voila.token={token}",
         "--VoilaConfiguration.show_tracebacks=True",
     ]  # fmt: skip
-    server = start("voila", cmd, home, root, port, token, "/voila/api/contents", env)
-    try:
+    with serving("voila", cmd, home, root, port, token, "/voila/api/contents", env) as server:
         yield server
-    finally:
-        stop(server.proc)
 
 
 # --------------------------------------------------------------------------------------------
