@@ -377,6 +377,7 @@ def summarize_run(details):
         rows += compare_variants(name, d)
     base_keys, base_drags = summarize(all_base_keys), summarize(all_base_drags)
     details["baseline"] = {"key": base_keys, "drag": base_drags}
+    details["slow_steps"] = slow_steps(details)
     if "time_s" in base_keys:
         rows.append(row(
             "6 browser", "baseline: one line, `set_ydata` + `draw_idle` (benchmarks/baseline_ipympl.ipynb)",
@@ -386,6 +387,57 @@ def summarize_run(details):
                  f"{_fmt((base_keys.get('png_bytes') or 0) / 1e3)} kB; browser after the PNG "
                  f"{_fmt(base_keys.get('after_png_ms'))} ms (medians)"))
     return rows
+
+
+#: A key step whose kernel took no longer than this had its time mostly elsewhere [ms].
+QUICK_KERNEL_MS = 40.0
+
+
+def slow_steps(details):
+    """Where the key steps over the p95 goal spent their time, against all key steps: how
+    many there were (and how many of them the kernel handled within :data:`QUICK_KERNEL_MS`),
+    and the medians of each part over the slow ones and over all. Per notebook group: the
+    light ones (01–04, whose kernels do least) and the rest."""
+    groups = {"01–04": [], "05–10": []}
+    for name, nb in details["notebooks"].items():
+        steps = [s for e in nb.get("sliders", {}).values() if "keys" in e for s in e["keys"]
+                 if s.get("moved", True) and s["time_s"] is not None
+                 and s.get("kernel_ms") is not None and s.get("after_png_ms") is not None]
+        groups["01–04" if name[:2] <= "04" else "05–10"] += steps
+
+    def parts(steps):
+        return {"kernel_ms": _median([s["kernel_ms"] for s in steps]),
+                "after_png_ms": _median([s["after_png_ms"] for s in steps]),
+                "rest_ms": _median([1e3 * s["time_s"] - s["kernel_ms"] - s["after_png_ms"] for s in steps])}
+
+    out = {}
+    for group, steps in groups.items():
+        slow = [s for s in steps if s["time_s"] > KEY_P95_GOAL]
+        out[group] = {"steps": len(steps), "slow": len(slow),
+                      "slow_quick_kernel": sum(s["kernel_ms"] <= QUICK_KERNEL_MS for s in slow),
+                      "all": parts(steps), "slow_parts": parts(slow)}
+    return out
+
+
+def _slow_lines(d):
+    """The report's paragraph on where the slow key steps' time went."""
+    slow = d.get("slow_steps")
+    if not slow:
+        return []
+    text = []
+    for group, g in slow.items():
+        if not g["slow"]:
+            text.append(f"notebooks {group}: none of {g['steps']} key steps took over "
+                        f"{ms(KEY_P95_GOAL)}")
+            continue
+        a, s = g["all"], g["slow_parts"]
+        text.append(
+            f"notebooks {group}: {g['slow']} of {g['steps']} key steps took over {ms(KEY_P95_GOAL)}, "
+            f"{g['slow_quick_kernel']} of them with the kernel done within {QUICK_KERNEL_MS:.0f} ms; "
+            f"their medians (all steps' in brackets): kernel {_fmt(s['kernel_ms'])} ({_fmt(a['kernel_ms'])}), "
+            f"browser after the PNG {_fmt(s['after_png_ms'])} ({_fmt(a['after_png_ms'])}), "
+            f"rest {_fmt(s['rest_ms'])} ({_fmt(a['rest_ms'])})")
+    return ["", "Slow key steps (`slow_steps` in the JSON): " + "; ".join(text) + "."]
 
 
 #: An optimisation is kept where it saves at least this much felt latency (issue 14) [s].
@@ -525,6 +577,7 @@ def markdown_sections(details):
                 f"1× | {_kernel(b)} | {_png(b)} | "
                 f"{_fmt((b.get('png_bytes') or 0) / 1e3)} | {_fmt(b.get('after_png_ms'))} | "
                 f"{_fmt(b.get('rest_ms'))} | | | |")
+    lines += _slow_lines(d)
     lines += _variant_lines(d)
     checks = [(name, label, e["key"]["late_frames"] + e["drag"]["late_frames"],
                e["key"]["unchanged"], e["key"]["no_frame"])

@@ -176,6 +176,32 @@ def test_browser_report_scores_every_goal_per_slider():
     text = "\n".join(browser.markdown_sections({"browser": details}))
     assert "| 01_x.ipynb | fast [m] | 8/8 | 67.5 ms |" in text
     assert "*ipympl figure, beside it*" in text
+
+
+def test_browser_report_says_where_the_slow_key_steps_went():
+    """slow_steps: the key steps over 100 ms, by notebook group, split into kernel, browser
+    after the PNG and the rest; those whose kernel was quick counted apart."""
+    from benchmarks import browser
+
+    light = [_step(0.060), _step(0.070), _step(0.150, kernel_ms=30.0, after_png_ms=70.0),
+             _step(0.130, kernel_ms=90.0, after_png_ms=20.0)]
+    heavy = [_step(0.120, kernel_ms=80.0, after_png_ms=25.0), _step(0.090, moved=False)]
+    common = {"variants": {}, "baseline_keys": [_step(0.2)] * 2, "baseline_drags": [_step(0.5)]}
+    details = {"notebooks": {
+        "02_x.ipynb": {"sliders": {"a [m]": {"keys": light, "drags": [_step(0.2)]}}, **common},
+        "07_y.ipynb": {"sliders": {"b [m]": {"keys": heavy, "drags": [_step(0.2)]}}, **common}},
+        "viewport": {"width": 1600, "height": 1000}, "seconds": 1.0,
+        "load_average": {"min_1min": 0.5, "max_1min": 0.7}, "quiet_ms": 150,
+        "drag_quiet_ms": 500, "drag_quiet_steps": 3, "drag_moves": 25, "drag_hz": 60.0}
+    browser.summarize_run(details)
+    light_group, heavy_group = details["slow_steps"]["01–04"], details["slow_steps"]["05–10"]
+    assert (light_group["steps"], light_group["slow"], light_group["slow_quick_kernel"]) == (4, 2, 1)
+    assert light_group["slow_parts"] == {"kernel_ms": 60.0, "after_png_ms": 45.0, "rest_ms": 35.0}
+    assert (heavy_group["steps"], heavy_group["slow"], heavy_group["slow_quick_kernel"]) == (1, 1, 0)
+    text = "\n".join(browser.markdown_sections({"browser": details}))
+    assert "notebooks 01–04: 2 of 4 key steps took over 100 ms, 1 of them with the kernel done within 40 ms" in text
+
+
 def test_allowable_chart_benchmark_runs_and_compares_the_same_curves(capsys):
     """benchmarks/allowable.py (quick): its rows, and the two codes it times give one chart."""
     from benchmarks import allowable
