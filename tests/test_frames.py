@@ -8,6 +8,7 @@ frame replaces the picture, a diff frame's opaque pixels are laid over it) and c
 picture with the canvas's pixels after every draw, blit and resize.
 """
 
+import zlib
 from io import BytesIO
 
 import matplotlib
@@ -173,6 +174,36 @@ def test_png_holds_the_pixels_exactly(shape):
         decoded = Image.open(BytesIO(_frames.png(picture)))
         assert decoded.mode == "RGBA" and decoded.size == shape[::-1]
         assert np.array_equal(np.asarray(decoded), picture)
+
+
+def _idat(png):
+    """The decompressed IDAT of a PNG with one IDAT chunk (zlib checks its Adler-32)."""
+    at = png.index(b"IDAT")
+    length = int.from_bytes(png[at - 4:at], "big")
+    return zlib.decompress(png[at + 4:at + 4 + length])
+
+
+@pytest.mark.parametrize("shape", [(1, 1), (2, 3), (40, 9), (450, 800), (1500, 1200)])
+def test_png_lays_transparent_rows_as_made_once_blocks_exactly(shape):
+    """A diff frame: bands of wholly transparent rows (first, last, between, one row, longer
+    than a 64 KiB piece) around rows with something in them, and an empty frame. The stream
+    is one valid zlib stream (its checksum too) of exactly the unfiltered rows."""
+    rng = np.random.default_rng(shape[0])
+    frames = [np.zeros((*shape, 4), np.uint8)]
+    diff = np.zeros((*shape, 4), np.uint8)
+    for row in sorted(set(rng.integers(0, shape[0], max(1, shape[0] // 7)).tolist())):
+        diff[row:row + int(rng.integers(1, 4)), rng.integers(0, shape[1])] = rng.integers(1, 256, 4)
+    frames.append(diff)
+    if shape[0] > 2:
+        band = np.zeros((*shape, 4), np.uint8)
+        band[1:-1:2] = (31, 119, 180, 255)  # every other row, first and last transparent
+        frames.append(band)
+    for picture in frames:
+        encoded = _frames.png(picture)
+        rows = np.zeros((shape[0], 1 + 4 * shape[1]), np.uint8)
+        rows[:, 1:] = picture.reshape(shape[0], -1)
+        assert _idat(encoded) == rows.tobytes()
+        assert np.array_equal(np.asarray(Image.open(BytesIO(encoded)).convert("RGBA")), picture)
 
 
 @pytest.mark.parametrize("bad", [np.zeros((4, 4, 3), np.uint8), np.zeros((4, 4, 4), np.float64),
