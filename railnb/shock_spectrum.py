@@ -109,12 +109,30 @@ def _inputs(n, damping_ratio):
 # -- the primary peaks: bracket on a grid, polish with Newton --------------------------------
 
 
-_forced_on_grid = _peaks.GridMemo(_modes.forced)  # both signs' searches share the grid's y, y'
+def _damped_state_of(mu, n, zeta):
+    """y, y' on the defect, damped: by two modes where that is exact (n ≥ 10, ζ ≤ 0.9, see
+    :func:`railnb._modes.forced_modes`), else by the divided differences."""
+    mu, n, zeta = np.broadcast_arrays(mu, n, zeta)
+    modal = (n >= 10.0) & (zeta <= 0.9)
+    if modal.all():
+        return _modes.forced_modes(mu, n, zeta)
+    if not modal.any():
+        return _modes.forced(mu, n, zeta)
+    y, dy = np.empty(mu.shape), np.empty(mu.shape)
+    y[modal], dy[modal] = _modes.forced_modes(mu[modal], n[modal], zeta[modal])
+    rest = ~modal
+    y[rest], dy[rest] = _modes.forced(mu[rest], n[rest], zeta[rest])
+    return y, dy
+
+
+# The grid's y, y' kept for the other sign, for another mass ratio (P/F₀ is affine in r), and
+# for the other spectrum at the same n and ζ: y's and the forces' searches share their grids.
+_damped_state = _peaks.GridMemo(_damped_state_of)
 
 
 def _on_defect(mu, n, zeta, slopes=True):
     """y, y', y'' on the defect (y'' from the equation of motion), the kernel of the search."""
-    y, dy = _forced_on_grid(mu, n, zeta)
+    y, dy = _damped_state(mu, n, zeta)
     if not slopes:
         return (y,)
     w = 2.0 * np.pi * n
@@ -435,24 +453,6 @@ FORCES = ("contact", "track")
 
 
 
-def _damped_state_of(mu, n, zeta):
-    """y, y' on the defect, damped: by two modes where that is exact (n ≥ 10, ζ ≤ 0.9, see
-    :func:`railnb._modes.forced_modes`), else by the divided differences."""
-    mu, n, zeta = np.broadcast_arrays(mu, n, zeta)
-    modal = (n >= 10.0) & (zeta <= 0.9)
-    if modal.all():
-        return _modes.forced_modes(mu, n, zeta)
-    if not modal.any():
-        return _modes.forced(mu, n, zeta)
-    y, dy = np.empty(mu.shape), np.empty(mu.shape)
-    y[modal], dy[modal] = _modes.forced_modes(mu[modal], n[modal], zeta[modal])
-    rest = ~modal
-    y[rest], dy[rest] = _modes.forced(mu[rest], n[rest], zeta[rest])
-    return y, dy
-
-
-# The grid's y, y' kept for the other sign and for another mass ratio (P/F₀ is affine in r).
-_damped_state = _peaks.GridMemo(_damped_state_of)
 
 
 def _force_kernel(mu, n, zeta, r, slopes=True):
