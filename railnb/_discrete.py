@@ -32,7 +32,7 @@ import math
 from typing import NamedTuple
 
 import numpy as np
-from scipy import linalg, signal
+from scipy import signal
 
 
 class Response(NamedTuple):
@@ -43,13 +43,52 @@ class Response(NamedTuple):
     ddeta: np.ndarray  #: the profile's curvature in time, η̈ (per step)
 
 
+#: Taylor terms of :func:`_expm` after scaling to a 1-norm ≤ 1: the first left out, 1/25!,
+#: is 6e-26. [-]
+_TAYLOR_TERMS = 24
+
+
+def _expm(a):
+    """exp(a) of a small, well-balanced square matrix: scaling and squaring of its Taylor series.
+
+    ``scipy.linalg.expm`` goes through scipy's own OpenBLAS, which then keeps a worker
+    thread spinning on another core for ~0.1 s after each call: in the browser, on two cores,
+    that core serves the browser and the server, and notebook 08's kernel took twice its own
+    thread's CPU time for a slider step (60–120 ms of CPU against 32–60). Products of 4 × 4
+    matrices in numpy start no thread. The series, on a / 2^s of 1-norm ≤ 1, is within 1e-25
+    of the exponential; each squaring can double the rounding error, so the caller balances
+    the matrix first (:func:`_step_matrices`).
+    """
+    norm = float(np.abs(a).sum(axis=0).max())
+    squarings = max(0, math.ceil(math.log2(norm))) if norm > 1.0 else 0
+    x = a / 2.0**squarings
+    term = np.eye(a.shape[0])
+    total = term.copy()
+    for k in range(1, _TAYLOR_TERMS + 1):
+        term = term @ x / k
+        total += term
+    for _ in range(squarings):
+        total = total @ total
+    return total
+
+
 def _step_matrices(dt, h, M, gamma):
-    """Φ, det Φ, Γ_a, Γ_b of one step for the state (q, q̇) and the forcing g (module docstring)."""
-    big = np.zeros((4, 4))
-    big[:2, :2] = [[0.0, 1.0], [-h / M, -gamma / M]]
-    big[1, 2] = 1.0 / M
-    big[2, 3] = 1.0
-    e = linalg.expm(big * dt)
+    """Φ, det Φ, Γ_a, Γ_b of one step for the state (q, q̇) and the forcing g (module docstring).
+
+    The exponential is taken of the matrix balanced by D = diag(1, ω, Mω, Mω), ω = √(h/M)
+    (exp(D⁻¹AD) = D⁻¹ exp(A) D): its entries are then ω·dt, 2ζω·dt and dt, not h/M·dt, so
+    its norm is that of the motion in one step and :func:`_expm` squares it a few times, not
+    ten. Against the exponential in 60-digit arithmetic, for h from 2e7 to 3e8 N/m, ζ from 0 to
+    2 and steps from 1 µs to 0.1 s, each column's error relative to its largest entry was at
+    most 1.4e-12 (scipy's expm: 9.8e-13), 1.8e-13 for steps up to 20 ms (scipy's: 6.4e-14);
+    ``tests/test_irregularity.py`` holds it to scipy's."""
+    w = math.sqrt(h / M)
+    balanced = np.zeros((4, 4))
+    balanced[:2, :2] = [[0.0, w], [-w, -gamma / M]]
+    balanced[1, 2] = balanced[2, 3] = 1.0
+    e = _expm(balanced * dt)
+    scale = np.array([1.0, w, M * w, M * w])
+    e = e * scale[:, None] / scale[None, :]  # D exp(D⁻¹AD) D⁻¹
     return e[:2, :2], math.exp(-gamma / M * dt), e[:2, 2], e[:2, 3]
 
 

@@ -367,3 +367,26 @@ def test_bad_values_raise_value_error(call, match):
 def test_non_numbers_raise_type_error(call):
     with pytest.raises(TypeError):
         call()
+
+
+@pytest.mark.parametrize("zeta", [0.0, 0.05, 0.3, 1.0, 2.0])
+@pytest.mark.parametrize("dt", [1e-6, 1e-5, 3e-3, 2e-2, 0.1])
+def test_the_step_matrices_are_scipys_exponential(zeta, dt):
+    """railnb._discrete's one-step matrices (its own exponential of the balanced matrix, no
+    LAPACK) against scipy.linalg.expm of the plain one, for the case study's track from tiny
+    to coarse steps, undamped to overdamped: each column within 2e-12 of its largest entry."""
+    from scipy import linalg
+
+    from railnb import _discrete
+
+    h, M = 85.396e6, 1426.0  # the case study's h_TRACK [N/m] and M [kg]
+    gamma = 2.0 * zeta * np.sqrt(h * M)
+    big = np.zeros((4, 4))
+    big[:2, :2] = [[0.0, 1.0], [-h / M, -gamma / M]]
+    big[1, 2], big[2, 3] = 1.0 / M, 1.0
+    want = linalg.expm(big * dt)[:2]
+    phi, det, g_a, g_b = _discrete._step_matrices(dt, h, M, gamma)
+    got = np.column_stack([phi, g_a, g_b])
+    scale = np.abs(want).max(axis=0)
+    assert np.all(np.abs(got - want) <= 2e-12 * scale), (got - want) / scale
+    assert det == pytest.approx(np.linalg.det(want[:, :2]), rel=1e-12)
