@@ -163,7 +163,7 @@ def summarize(samples):
         return out
     out["time_s"] = stats([s["time_s"] for s in timed])
     out["worst_s"] = float(max(s["time_s"] for s in timed))
-    for key in ("kernel_ms", "kernel_cpu_ms", "png_encode_ms", "png_cpu_ms", "png_bytes",
+    for key in ("kernel_ms", "kernel_cpu_ms", "kernel_process_cpu_ms", "png_encode_ms", "png_cpu_ms", "png_bytes",
                 "after_png_ms", "to_data_url_ms", "sent_ms", "to_kernel_ms", "updates", "frames",
                 "input_ms"):
         out[key] = _median([s.get(key) for s in timed])
@@ -508,8 +508,11 @@ def _fmt(value):
 
 
 def _kernel(summary):
-    """The kernel's time for the table: wall (CPU) [ms]."""
-    return f"{_fmt(summary.get('kernel_ms'))} ({_fmt(summary.get('kernel_cpu_ms'))})"
+    """The kernel's time for the table: wall (CPU of the handling thread; of the whole
+    process, where recorded) [ms]."""
+    process = summary.get("kernel_process_cpu_ms")
+    extra = f"; {_fmt(process)}" if process is not None else ""
+    return f"{_fmt(summary.get('kernel_ms'))} ({_fmt(summary.get('kernel_cpu_ms'))}{extra})"
 
 
 def _png(summary):
@@ -542,7 +545,8 @@ def markdown_sections(details):
         f"{d['quiet_ms']} ms without a frame (a drag: {d['drag_quiet_ms']} ms or "
         f"{d['drag_quiet_steps']} key steps) (`benchmarks/browser.py` says how frames are "
         "seen). Where the time went (medians, ms): *kernel* handled the messages (update, "
-        "redraw, PNG; in brackets its CPU time: the rest of it the kernel waited for a core), "
+        "redraw, PNG; in brackets the CPU time of its thread, the rest of it the kernel waited for "
+        "a core, and of the whole process, which other threads of it add to), "
         "*PNG* ipympl's encoding apart (CPU; and its size); *browser* from the PNG's arrival "
         "to the frame (decode, ipympl's `toDataURL`, draw); *rest*: front end, WebSocket, "
         "server, kernel queue.",

@@ -223,9 +223,10 @@ def sample(result, start, mark, late):
 
 def attach_kernel(samples, log):
     """Add to each sample what the kernel did in its span (wall clock): the time it spent
-    handling comm messages, of which encoding PNGs, both also as CPU time, and the slider
+    handling comm messages, of which encoding PNGs, both also as CPU time (the handling
+    thread's; for the messages also the whole process's), and the slider
     updates and ipympl draw requests it handled."""
-    events = [(e[0], 1e3 * e[1], 1e3 * e[2], e[3], 1e3 * e[4]) for e in log]
+    events = [(e[0], 1e3 * e[1], 1e3 * e[2], e[3], *(1e3 * x for x in e[4:])) for e in log]
     for s in samples:
         if "window" not in s:
             continue
@@ -235,6 +236,7 @@ def attach_kernel(samples, log):
         png = [e for e in inside if e[0] == "png"]
         s["kernel_ms"] = float(sum(e[2] - e[1] for e in comm))
         s["kernel_cpu_ms"] = float(sum(e[4] for e in comm))
+        s["kernel_process_cpu_ms"] = float(sum(e[5] for e in comm))  # all its threads
         s["png_encode_ms"] = float(sum(e[2] - e[1] for e in png))
         s["png_cpu_ms"] = float(sum(e[4] for e in png))
         s["updates"] = sum(e[3].startswith("update:") for e in comm)

@@ -58,12 +58,16 @@ def install(env=None) -> None:
     encode = nbagg.Canvas.get_diff_image
 
     def handle_msg(self, msg):
-        """The comm's own handler, timed (wall clock, and the CPU time of this thread)."""
-        start, cpu = time.time(), time.thread_time()
+        """The comm's own handler, timed (wall clock; the CPU time of this thread and of the
+        whole kernel process)."""
+        start, cpu, process = time.time(), time.thread_time(), time.process_time()
         try:
             return handle(self, msg)
         finally:
-            LOG.append(("comm", start, time.time(), _label(msg), time.thread_time() - cpu))
+            # the process's CPU time too: a library's worker threads (a BLAS spinning after
+            # a call) take a core from the browser without showing in this thread's
+            LOG.append(("comm", start, time.time(), _label(msg), time.thread_time() - cpu,
+                        time.process_time() - process))
 
     def timed(encode):
         def get_diff_image(canvas):
