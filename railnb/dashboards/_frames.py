@@ -11,9 +11,9 @@ a line's colour), which need no filter. The browser benchmark measures both wher
 feels them, every slider of the ten notebooks as shipped against ``RAILNB_PLAIN_FRAMES=1``
 (``python -m benchmarks.run --only browser browser:plain-frames``;
 ``benchmarks/results/browser/plain_frames.md``, at bb20f28): the PNG of a key step took 3.1×
-less CPU (medians over sliders: 6.2 ms against 21.5) for frames 1.33× as large (median ratio), and
-a key step 14.9 ms less kernel CPU and 11.3 ms less by the wall clock (medians), ≥ 10 ms by the
-wall clock on 58 of 106 sliders.
+less CPU (median of the sliders' ratios; their medians 6.2 ms against 21.5) for frames 1.33×
+as large (median ratio), and a key step 14.9 ms less kernel CPU and 11.3 ms less by the wall
+clock (medians), ≥ 10 ms by the wall clock on 58 of 106 sliders.
 
 :func:`install` gives one canvas a ``get_diff_image`` that decides the mode and picks the
 pixels exactly as Matplotlib's does (3.8 to 3.11 share it line for line) and only encodes
