@@ -452,9 +452,6 @@ def residual_versus_table_1():
 FORCES = ("contact", "track")
 
 
-
-
-
 def _force_kernel(mu, n, zeta, r, slopes=True):
     """P/F₀ on the defect, damped (F/F₀ at r = 1), and its first two μ-derivatives."""
     y, dy = _damped_state(mu, n, zeta)
