@@ -60,7 +60,7 @@ def _expm(a):
     the matrix first (:func:`_step_matrices`).
     """
     norm = float(np.abs(a).sum(axis=0).max())
-    squarings = max(0, math.ceil(math.log2(norm))) if norm > 1.0 else 0
+    squarings = math.ceil(math.log2(norm)) if norm > 1.0 else 0
     x = a / 2.0**squarings
     term = np.eye(a.shape[0])
     total = term.copy()
