@@ -330,7 +330,7 @@ def _wheel_receptance(mass, suspension):
     return y
 
 
-def periodic_state(I, O, r, hold, rot, M, Q, kh, receptance, dt, harmonics=12):
+def periodic_state(I, O, r, lam, rot, M, Q, kh, receptance, dt, harmonics=12):
     """The steady state of the wheel (or a constant load Q) running on the flat track.
 
     Harmonic balance over one span of M steps (period T = MΔt, ω_s = 2π/T), with the
@@ -345,19 +345,20 @@ def periodic_state(I, O, r, hold, rot, M, Q, kh, receptance, dt, harmonics=12):
         z_p = ½(C[p, h] P_h + conj(C[−p, h] P_h)) + Σ_h r_{p−h} P_h,
 
     with P_0 = Q (the wheel's mean balance) and, for p ≠ 0, P_p = k_H(u_p − z_p), the
-    wheel u_p = −Y(pω_s)·P_p. Returns the modal state at the span's start, P(0) and
-    the wheel's velocity (and for a suspension the bogie's offset and velocity).
+    wheel u_p = −Y(pω_s)·P_p; ``lam`` holds the modes' λ [1/s]. Returns the modal state at
+    the span's start, P(0) and the wheel's velocity (and for a suspension the bogie's offset
+    and velocity).
     """
-    e, a0, a1 = hold
     ws = 2 * np.pi / (M * dt)
     # The steady state is smooth on the scale of a span: balance it on every s-th step
-    # (128 to 255 a span, s a power of two dividing M), with the scheme's weights for sΔt.
+    # (128 to 255 a span, s a power of two dividing M), with the scheme's weights for sΔt,
+    # from the modes' λ themselves: λ recovered as log(e^{λΔt})/Δt would be off by a
+    # multiple of 2πi/Δt for a mode that turns more than half a cycle in a step.
     s = 1
     while M % (2 * s) == 0 and M // (2 * s) >= 128:
         s *= 2
+    e, a0, a1 = hold_weights(lam, s * dt)
     if s > 1:
-        lam = np.log(e) / dt
-        e, a0, a1 = hold_weights(lam, s * dt)
         I, O, r = I[::s], O[::s], r[::s]
         M //= s
     H = int(min(harmonics, (M - 1) // 8)) if kh is not None else 0
@@ -416,16 +417,32 @@ def periodic_state(I, O, r, hold, rot, M, Q, kh, receptance, dt, harmonics=12):
     return zeta, P0, (vw, off, vb)
 
 
+#: |λΔt| below which :func:`hold_weights` sums φ₂'s series; its terms to z²⁰/22! leave out
+#: less than 1/23! = 4e-23 of φ₂ ≥ 0.3 there. [-]
+_SERIES_BELOW = 1.0
+_SERIES_TERMS = 21
+
+
 def hold_weights(lam, dt):
-    """Exact first-order-hold weights of η' = λη + g(t): η₁ = e η₀ + a0 g₀ + a1 g₁."""
+    """Exact first-order-hold weights of η' = λη + g(t): η₁ = e η₀ + a0 g₀ + a1 g₁.
+
+    With z = λΔt, e = eᶻ, a1 = Δt φ₂(z) and a0 = Δt (φ₁(z) − φ₂(z)), where
+    φ₁ = (eᶻ − 1)/z and φ₂ = (eᶻ − 1 − z)/z². For |z| < 1 φ₂ is summed as its series
+    Σ zʲ/(j + 2)! and φ₁ = 1 + z φ₂: the quotients there would lose about −log₁₀|z|² of
+    the 16 digits to cancellation (2e-8 of φ₂ at |z| = 1e-4). Above it they lose a few
+    units of rounding at most, the modes being damped (|eᶻ| ≤ 1)."""
     z = lam * dt
     e = np.exp(z)
-    small = np.abs(z) < 1e-4
+    small = np.abs(z) < _SERIES_BELOW
+    x = np.where(small, z, 0.0)
+    series = np.full(np.shape(z), 1.0 / math.factorial(_SERIES_TERMS + 1), complex)
+    for j in range(_SERIES_TERMS - 2, -1, -1):  # Horner, down to the term 1/2!
+        series = series * x + 1.0 / math.factorial(j + 2)
     zs = np.where(small, 1.0, z)
-    phi1 = np.where(small, 1 + z / 2 + z * z / 6, (e - 1) / zs)
-    phi2 = np.where(small, 0.5 + z / 6 + z * z / 24, (e - 1 - z) / (zs * zs))
+    phi1 = np.where(small, 1.0 + x * series, (e - 1) / zs)
+    phi2 = np.where(small, series, (phi1 - 1) / zs)
     a1 = dt * phi2
-    a0 = dt * phi1 - a1
+    a0 = dt * (phi1 - phi2)
     return e, a0, a1
 
 
@@ -560,8 +577,7 @@ def simulate(track, x0, dt, per_span, n_steps, profile_w, *, force=None, wheel=N
         Q = float(forced[0])
         kh, receptance = None, None
     if steady:
-        zeta, P0, u_harm = periodic_state(I, O, r, (e_k, a0_k, a1_k), rot, per_span, Q, kh,
-                                          receptance, dt)
+        zeta, P0, u_harm = periodic_state(I, O, r, lam_k, rot, per_span, Q, kh, receptance, dt)
     else:
         zeta, P0, u_harm = I[0] * (Q * static), Q, None
     z[0] = float((O[0] @ zeta).real + r[0] * P0)

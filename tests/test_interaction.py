@@ -201,6 +201,50 @@ def test_the_run_starts_in_its_periodic_steady_state(case_track, wheel):
     assert abs(cold[:-5 * n] - cold[5 * n:]).max() > 0.3 * ripple
 
 
+@pytest.mark.parametrize("speed, time_step", [(5.0, 4e-4), (5.0, 1e-4), (50.0, 4e-5)])
+def test_moving_load_starts_periodic_at_a_step_finer_than_its_default(case_track, speed,
+                                                                      time_step):
+    """A finer step than the default one, as a convergence check takes, balances the steady
+    state on every s-th step; with the modes' own λ, not λ recovered from e^{λΔt} (which is
+    off by 2πi/Δt for the fast modes a moving load keeps), it starts steady: the deflection
+    and the seat force one sleeper span on are those at the start (they were 2.5 % and
+    more than the seat force's size apart)."""
+    r = interaction.moving_load(case_track, Q, speed, 2 * case_track.spacing,
+                                time_step=time_step)
+    z, seat = r["rail_deflection"], r["rail_seat_force"]
+    k = int(np.argmin(abs(r["s"] - case_track.spacing)))
+    assert abs(r["s"][k] - case_track.spacing) < 1e-9
+    assert abs(z[k] - z[0]) < 1e-5 * abs(z).max()
+    assert abs(seat[k] - seat[0]) < 1e-4 * abs(seat).max()
+
+
+def test_hold_weights_are_exact_to_rounding_through_small_steps():
+    """φ₁ and φ₂ of the first-order hold against their series in exact rational arithmetic,
+    from |λΔt| = 1e-12 (where the quotients lose everything) past the switch at 1 to 3."""
+    from fractions import Fraction
+
+    def exact(z):
+        x, y = Fraction(z.real), Fraction(z.imag)
+        phi1, phi2 = [Fraction(0), Fraction(0)], [Fraction(0), Fraction(0)]
+        pr, pi, fact = Fraction(1), Fraction(0), 1
+        for j in range(45):  # zʲ/(j+1)! and zʲ/(j+2)!; the tail beyond, at |z| = 3: < 1e-33
+            phi1[0] += pr / (fact * (j + 1))
+            phi1[1] += pi / (fact * (j + 1))
+            phi2[0] += pr / (fact * (j + 1) * (j + 2))
+            phi2[1] += pi / (fact * (j + 1) * (j + 2))
+            pr, pi, fact = pr * x - pi * y, pr * y + pi * x, fact * (j + 1)
+        return complex(*map(float, phi1)), complex(*map(float, phi2))
+
+    z = np.array([m * np.exp(1j * a) for m in (1e-12, 1e-4, 1e-2, 0.5, 0.999, 1.001, 3.0)
+                  for a in np.linspace(np.pi / 2, np.pi, 5)])
+    dt = 2e-5
+    e, a0, a1 = _interaction.hold_weights(z / dt, dt)
+    for zi, a0i, a1i in zip(z, a0, a1):
+        phi1, phi2 = exact(zi)
+        assert abs(a1i / dt - phi2) <= 4e-16 * abs(phi2)
+        assert abs((a0i + a1i) / dt - phi1) <= 4e-16 * abs(phi1)
+
+
 def test_sleeper_offset_is_a_shift_of_the_sleepers(case_track, wheel):
     dip = interaction.cosine_dip(5.35, 1e-3)
     a = interaction.run(case_track, wheel, V300, dip, sleeper_offset=0.0)
