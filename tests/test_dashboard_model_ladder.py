@@ -248,8 +248,9 @@ def test_release_in_an_event_loop_computes_once_in_the_workers():
             assert d.beam_state == "current" and "up to date" in d.beam_status.value
             assert d.beam_contact.get_alpha() == 1.0
             here = model_ladder._compute_here(beam.job)
-            np.testing.assert_array_equal(beam.dip.contact_force, here.dip.contact_force)
-            np.testing.assert_array_equal(beam.flat.contact_force, here.flat.contact_force)
+            # to rounding: the workers' BLAS may run on another number of threads
+            np.testing.assert_allclose(beam.dip.contact_force, here.dip.contact_force, rtol=1e-12)
+            np.testing.assert_allclose(beam.flat.contact_force, here.flat.contact_force, rtol=1e-12)
         finally:
             plt.close(d.fig)
 
@@ -261,8 +262,8 @@ def test_compute_in_the_workers_is_the_same_as_here(dash):
     beam = dash.compute_beam(workers=True)
     assert beam.job == dash.job() and dash.beam_state == "current"
     here = model_ladder._compute_here(beam.job)
-    np.testing.assert_array_equal(beam.dip.contact_force, here.dip.contact_force)
-    np.testing.assert_array_equal(beam.flat.rail_seat_force, here.flat.rail_seat_force)
+    np.testing.assert_allclose(beam.dip.contact_force, here.dip.contact_force, rtol=1e-12)
+    np.testing.assert_allclose(beam.flat.rail_seat_force, here.flat.rail_seat_force, rtol=1e-12)
     dash.set(sagitta=1.0)
 
 

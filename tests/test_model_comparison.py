@@ -8,6 +8,7 @@ test is about that ripple.
 """
 
 import math
+import os
 
 import numpy as np
 import pytest
@@ -163,9 +164,16 @@ def test_increment_map_on_a_dask_cluster(case_track, wheel):
 
     speeds, lams = [300 / 3.6], [5.35, 12.0]
     serial = model_comparison.increment_map(case_track, wheel, speeds, lams, 1e-3, max_workers=1)
-    with distributed.LocalCluster(n_workers=2, threads_per_worker=1, processes=True,
-                                  dashboard_address=None) as cluster, distributed.Client(cluster) as client:
-        on_cluster = model_comparison.increment_map(case_track, wheel, speeds, lams, 1e-3, client=client)
+    environ = dict(os.environ)  # the cluster leaves OPENBLAS_NUM_THREADS=1 and others set here
+    try:
+        with distributed.LocalCluster(n_workers=2, threads_per_worker=1, processes=True,
+                                      dashboard_address=None) as cluster, \
+                distributed.Client(cluster) as client:
+            on_cluster = model_comparison.increment_map(case_track, wheel, speeds, lams, 1e-3,
+                                                        client=client)
+    finally:  # for the processes later tests start
+        os.environ.clear()
+        os.environ.update(environ)
     np.testing.assert_allclose(on_cluster, serial, rtol=1e-9)  # other processes' BLAS threads
 
 
