@@ -23,7 +23,11 @@ carries what the contact needs:
   case study, which keeps 262 of 792 modes) are dropped and their quasi-static share of
   the rail's compliance at the contact is added back exactly (the residual flexibility,
   from the static Bloch solution): what is far above the contact's dynamics responds
-  as a spring (doubling or halving ``cut`` moves the peak force by < 0.05 %).
+  as a spring (doubling or halving ``cut`` moves the peak force by < 0.05 %). The residual
+  includes the element's own share under a load between its nodes (the element clamped at
+  both ends, :meth:`BlochTrack.interior_compliance`), which the shape functions, those of
+  the unloaded beam, leave out: with it the static deflection is exact anywhere, and the
+  contact force does not ripple as the wheel passes the elements.
 * **Exact integration between steps.** Each kept mode is a first-order linear equation
   η' = λη + I(x(t))·P(t); with the modal load I·P taken linear over a step (first-order
   hold) its solution over Δt is exact: unconditionally stable, no numerical damping, no
@@ -150,6 +154,7 @@ class BlochTrack:
         h = spacing / e
         self.e, self.d, self.h, self.spacing, self.n_spans = e, d, h, spacing, n_spans
         self.kp, self.cp = kp, cp
+        self.EI, self.shear = EI, shear_stiffness
         self.phi = 0.0 if shear_stiffness is None else 12.0 * EI / (shear_stiffness * h * h)
         ke, me = element_matrices(EI, rail_mass, h, shear_stiffness, rotary_inertia)
         # Wavenumbers kept: 0 ≤ j ≤ n_spans/2, weights 1 at q = 0 and q = π, else 2.
@@ -267,10 +272,43 @@ class BlochTrack:
         return (val * self.weights).sum(axis=1).real
 
     def static_compliance(self, x, f=None):
-        """Rail deflection at x under a unit static load at x (exact): (N,)."""
+        """Rail deflection at x under a unit static load at x (exact): (N,).
+
+        The nodal solution of these elements is exact in statics (for Euler–Bernoulli and
+        the interdependent Timoshenko element alike), but their shape functions between
+        the nodes are the unloaded beam's: under a load inside an element the rail also
+        bends (and shears) between the element's nodes. That share, the deflection of the
+        element clamped at both ends (:meth:`interior_compliance`), is added; it is quasi-
+        static far above the contact's dynamics (the clamped element's first mode is tens
+        of kHz), so it also belongs in the static residual of the time loop. Without it
+        the contact force rippled at the element-passing frequency (by up to 21 % of its
+        sleeper-passing ripple on the Euler–Bernoulli rail and 2.8× on the Timoshenko
+        rail, whose shear kinks the deflection under the load)."""
         f = self.load_vectors(x) if f is None else f
         u = np.einsum("qab,nqb->nqa", self.Kinv, f)
-        return (np.einsum("nqa,nqa->nq", np.conj(f), u).real * self.weights).sum(axis=1)
+        nodal = (np.einsum("nqa,nqa->nq", np.conj(f), u).real * self.weights).sum(axis=1)
+        return nodal + self.interior_compliance(x)
+
+    def interior_compliance(self, x):
+        """Deflection at x under a unit load at x of x's element clamped at both ends: (N,).
+
+        Exact for the element's beam theory: the element split at the load into two
+        elements of lengths a and b (nodally exact), their shared node's 2 × 2 stiffness
+        inverted; a³b³/(3EJh³) for Euler–Bernoulli. 0 at the nodes."""
+        xi = self.locate(x)[0]
+        a, b = xi * self.h, (1.0 - xi) * self.h
+        inside = (a > 0.0) & (b > 0.0)
+        a, b = np.where(inside, a, 1.0), np.where(inside, b, 1.0)
+
+        def part(length, sign):  # the element of this length: its shared node's block
+            phi = 0.0 if self.shear is None else 12.0 * self.EI / (self.shear * length**2)
+            c = self.EI / ((1.0 + phi) * length**3)
+            return 12.0 * c, sign * 6.0 * length * c, (4.0 + phi) * length**2 * c
+
+        k11a, k12a, k22a = part(a, -1.0)  # the end node of the element before the load
+        k11b, k12b, k22b = part(b, 1.0)  # the start node of the one after it
+        k11, k12, k22 = k11a + k11b, k12a + k12b, k22a + k22b
+        return np.where(inside, k22 / (k11 * k22 - k12 * k12), 0.0)
 
 
 # ---------------------------------------------------------------------------------------

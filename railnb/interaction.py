@@ -124,17 +124,21 @@ _MIN_PER_PERIOD = 10  # steps per pinned–pinned and per contact period: refuse
 _DEFAULT_PER_PERIOD = 20
 _MIN_PER_FEATURE = 20  # steps along the profile's shortest feature
 _MIN_PER_WAVE = 8  # elements per bending wavelength at the highest resolved frequency
+# A Timoshenko rail converges more slowly in the elements (its shear kinks the rail under the
+# wheel): the contact force needs elements of a fraction of the shear length √(EJ/κGA).
+_SHEAR_LENGTH_PER_ELEMENT = 8  # the default element: 1/8 of it (ℓ/30 for UIC60 at 0.6 m)
+_MIN_SHEAR_LENGTH_PER_ELEMENT = 4  # refused above 1/4 of it
 _MIN_RING = 30.0  # ring length in characteristic lengths L of the Zimmermann beam
 _DEFAULT_RING = 60.0
 _MAX_PER_SPAN = 20000  # steps per sleeper span: below ~1 m/s the coefficient tables grow too big
 
 
 def _positive(name, value, unit):
-    return float(check(name, value, unit, 0.0, low_open=True))
+    return _scalar(name, value, unit, 0.0, low_open=True)
 
 
 def _nonneg(name, value, unit):
-    return float(check(name, value, unit, 0.0))
+    return _scalar(name, value, unit, 0.0)
 
 
 def _scalar(name, value, unit, low=None, high=None, **kw):
@@ -176,7 +180,8 @@ class DiscreteTrack:
     rotary_inertia : float, optional
         ρJ of the rail, the rotary inertia per metre (Timoshenko; 0 by default). [kg·m]
     element_size : float, optional
-        Largest rail element; default ℓ/4. [m]
+        Largest rail element; default ℓ/4, and for a Timoshenko rail 1/8 of its shear length
+        √(EJ/κGA) (ℓ/30 for UIC60 at 0.6 m; :func:`run` refuses more than 1/4 of it). [m]
     length : float, optional
         Length of the ring of spans the track is modelled on; default 60
         characteristic lengths L = (4EJℓ/ρ_total)^¼ (51.6 m for the case study),
@@ -218,8 +223,12 @@ class DiscreteTrack:
         self.shear_stiffness = None if shear_stiffness is None else _positive(
             "shear_stiffness", shear_stiffness, "N")
         self.rotary_inertia = _nonneg("rotary_inertia", rotary_inertia, "kg m")
+        self._element_size = element_size  # as given: None follows the rail's default
         if element_size is None:
             self.elements_per_span = 4
+            if self.shear_stiffness is not None:  # a Timoshenko rail: per its shear length
+                per = self.shear_length / _SHEAR_LENGTH_PER_ELEMENT
+                self.elements_per_span = max(4, int(math.ceil(self.spacing / per - 1e-9)))
         else:
             size = _scalar("element_size", element_size, "m", 0.0, self.spacing, low_open=True,
                            hint="An element cannot be longer than a span.")
@@ -309,9 +318,9 @@ class DiscreteTrack:
                   sleeper_mass=self.sleeper_mass, foundation_stiffness=self.foundation_stiffness,
                   foundation_damping=self.foundation_damping, shear_stiffness=self.shear_stiffness,
                   rotary_inertia=self.rotary_inertia,
-                  element_size=self.spacing / self.elements_per_span,
+                  element_size=self._element_size,
                   length=self.spans * self.spacing)
-        if "spacing" in changes and "element_size" not in changes:
+        if "spacing" in changes and "element_size" not in changes and self._element_size is not None:
             kw["element_size"] = changes["spacing"] / self.elements_per_span
         if ("spacing" in changes or "pad_stiffness" in changes
                 or "foundation_stiffness" in changes) and "length" not in changes:
@@ -347,6 +356,13 @@ class DiscreteTrack:
     def element_size(self) -> float:
         """Rail element length. [m]"""
         return self.spacing / self.elements_per_span
+
+    @property
+    def shear_length(self):
+        """√(EJ/κGA) of a Timoshenko rail (0.16 m for UIC60), None for Euler–Bernoulli. [m]"""
+        if self.shear_stiffness is None:
+            return None
+        return math.sqrt(self.E * self.J / self.shear_stiffness)
 
     @property
     def pinned_pinned_frequency(self) -> float:
@@ -734,6 +750,14 @@ def _resolution(track, wheel, speed, profile, time_step):
             f"element_size [m] must be in (0, {wave / _MIN_PER_WAVE:.4g}] to give at least "
             f"{_MIN_PER_WAVE} elements per bending wavelength ({wave:.4g} m at {f_max:.0f} Hz); "
             f"got {track.element_size!r}.")
+    if track.shear_stiffness is not None:
+        most = track.shear_length / _MIN_SHEAR_LENGTH_PER_ELEMENT
+        if track.element_size > most * (1 + 1e-12):
+            raise ValueError(
+                f"element_size [m] must be in (0, {most:.4g}] for a Timoshenko rail, to give at "
+                f"least {_MIN_SHEAR_LENGTH_PER_ELEMENT} elements per shear length √(EJ/κGA) "
+                f"({track.shear_length:.4g} m; its default is 1/{_SHEAR_LENGTH_PER_ELEMENT} of it); "
+                f"got {track.element_size!r}.")
     return dt
 
 
@@ -823,6 +847,18 @@ def run(track, wheel, speed, profile, sleeper_offset=0.0, *, time_step=None, bef
     else:
         before = _scalar("before", before, "m", 0.0)
     dt, per_span = _steps(track, V, _resolution(track, wheel, V, profile, time_step))
+    # Steps along the shortest feature: at least _MIN_PER_FEATURE (twice that by default),
+    # however fast: a span then takes at least this many steps at any speed.
+    least = track.spacing / profile.feature * _MIN_PER_FEATURE * (2 if time_step is None else 1)
+    if least > _MAX_PER_SPAN:
+        shortest = track.spacing * _MIN_PER_FEATURE * (2 if time_step is None else 1) / _MAX_PER_SPAN
+        raise ValueError(
+            f"the profile's shortest feature [m] (a dip's wavelength, a joint's ramp, "
+            f"{_MIN_PER_FEATURE} sample intervals of a sampled profile) must be "
+            f"at least {shortest:.3g} for this track{' and the default time step' if time_step is None else ''}: "
+            f"the run takes {_MIN_PER_FEATURE * (2 if time_step is None else 1)} steps along it and "
+            f"at most {_MAX_PER_SPAN} a sleeper span ({track.spacing:g} m), at any speed; got "
+            f"{profile.feature:.6g} ({profile.name}). Resample the profile coarser.")
     if per_span > _MAX_PER_SPAN:
         raise ValueError(
             f"speed [m/s] must be at least {track.spacing / (_MAX_PER_SPAN * dt):.3g} for this "
@@ -893,8 +929,10 @@ def moving_load(track, load, speed, distance, *, time_step=None, sleeper_offset=
     D = _scalar("distance", distance, "m", 0.0, None, low_open=True)
     offset = _scalar("sleeper_offset", sleeper_offset, "m")
     dt_max = track.element_size / V / 8
-    dt = dt_max if time_step is None else _scalar("time_step", time_step, "s", 0.0, dt_max,
-                                                   low_open=True)
+    dt_min = track.spacing / (V * _MAX_PER_SPAN)  # at most _MAX_PER_SPAN steps a span
+    dt = dt_max if time_step is None else _scalar(
+        "time_step", time_step, "s", dt_min, dt_max,
+        hint=f"At {V:g} m/s a sleeper span takes more than {_MAX_PER_SPAN} steps below it.")
     dt, per_span = _steps(track, V, dt)
     n = int(math.ceil(D / (V * dt) - 1e-9)) + 1
     s = np.arange(n) * V * dt

@@ -234,7 +234,7 @@ def increment_ratio(track_, wheel, speed, wavelength, sagitta, *, reference="fla
     wavelength : float
         [m]
     sagitta : float
-        [m]
+        > 0. [m]
     reference : {"flat", "static"}, optional
         What the beam model's increment is measured from: ``"flat"`` (default) the
         same run on a perfect rail, so that the increment is the defect's own (the
@@ -264,6 +264,8 @@ def increment_ratio(track_, wheel, speed, wavelength, sagitta, *, reference="fla
     """
     if reference not in ("flat", "static"):
         raise ValueError(f"reference must be 'flat' or 'static'; got {reference!r}.")
+    check("sagitta", sagitta, "m", 0.0, 0.5, low_open=True,
+          hint="A ratio of the two models' increments needs a dip: without one both are 0.")
     res = interaction.run(track_, wheel, speed, interaction.cosine_dip(wavelength, sagitta),
                           after=after, **run_options)
     window = (res.s >= 0) & (res.s <= wavelength + after)
@@ -302,7 +304,7 @@ def increment_map(track_, wheel, speeds, wavelengths, sagitta, *, client=None, m
     wavelengths : array_like
         1-D, > 0. [m]
     sagitta : float
-        α. [m]
+        α, > 0. [m]
     client : dask.distributed.Client, optional
         Run the cells on this cluster (``client.map``); by default a local
         ``ProcessPoolExecutor`` over the machine's cores.
@@ -339,7 +341,8 @@ def increment_map(track_, wheel, speeds, wavelengths, sagitta, *, client=None, m
     L = check("wavelengths", wavelengths, "m", 0.0, low_open=True)
     if V.ndim != 1 or L.ndim != 1:
         raise ValueError(f"speeds [m/s] and wavelengths [m] must be 1-D; got shapes {V.shape}, {L.shape}.")
-    a = float(check("sagitta", sagitta, "m", 0.0, 0.5))
+    a = float(check("sagitta", sagitta, "m", 0.0, 0.5, low_open=True,
+                    hint="A ratio of the two models' increments needs a dip: without one both are 0."))
     tasks = [(track_, wheel, float(v), float(lam), a, run_options) for v in V for lam in L]
     total = len(tasks)
     out = np.empty(total)

@@ -110,6 +110,62 @@ def test_static_deflection_brackets_zimmermann_by_the_documented_ripple(case_tra
     assert abs((z_mid + z_sleeper) / 2 / z_smeared - 1) < ripple
 
 
+@pytest.mark.parametrize("rail", ["Euler–Bernoulli", "Timoshenko"])
+def test_static_deflection_between_the_nodes_does_not_depend_on_the_elements(case_track, rail):
+    """The elements' nodal solution is exact in statics; with each element's own share under
+    a load inside it (clamped at both ends) so is the deflection anywhere: 4, 5 or 64
+    elements a span give one influence line (without that share, z(5 cm)/z(0) − 1 was 28 %
+    off on the Euler–Bernoulli rail at ℓ/4 and of the wrong sign on the Timoshenko rail)."""
+    t = case_track if rail == "Euler–Bernoulli" else case_track.replace(
+        shear_stiffness=2.5e8, rotary_inertia=7850 * case_track.J)
+    x = np.array([0.0, 0.02, 0.05, 0.11, 0.2, 0.3, 0.45])
+    fine = t.replace(element_size=t.spacing / 64).static_deflection(Q, x)
+    for elements in (4, 5):
+        z = t.replace(element_size=t.spacing / elements).static_deflection(Q, x)
+        np.testing.assert_allclose(z, fine, rtol=1e-9, atol=0)
+    # the clamped element's share is a³b³/(3EJh³) on the Euler–Bernoulli rail
+    bloch = case_track._bloch
+    a = np.array([0.01, 0.05, 0.1])
+    b = bloch.h - a
+    np.testing.assert_allclose(bloch.interior_compliance(a),
+                               a**3 * b**3 / (3 * bloch.EI * bloch.h**3), rtol=1e-12)
+    assert bloch.interior_compliance(np.array([0.0, bloch.h]))[0] == 0.0
+
+
+def test_sleeper_passing_ripple_is_converged_at_the_default_elements(case_track, wheel):
+    """The contact force on a perfect rail at 40 m/s, at the default ℓ/4 against ℓ/16: its
+    largest excess over Q within 1.5 % (it was 21 % off before the elements' own share)."""
+    def excess(t):
+        r = interaction.run(t, wheel, 40.0, interaction.flat(1.2), before=0.0, after=0.0,
+                            time_step=4e-6)
+        n = round(t.spacing / (r.speed * r.time_step))
+        return r.contact_force[n:2 * n].max() - Q
+
+    default, fine = excess(case_track), excess(case_track.replace(element_size=0.6 / 16))
+    assert fine > 300.0
+    assert abs(default / fine - 1) < 0.015
+
+
+def test_timoshenko_rail_gets_elements_of_its_shear_length(case_track, wheel):
+    """A Timoshenko rail converges more slowly in the elements: by default 1/8 of its shear
+    length √(EJ/κGA) (30 a span for UIC60), where the paper's 5.35 m dip at 300 km/h is
+    within 1 % of ℓ/48 (ℓ/4, before the elements' own share under the load, gave 13.9 kN:
+    60 % above it); more than 1/4 of it is refused."""
+    timo = case_track.replace(shear_stiffness=2.5e8, rotary_inertia=7850 * case_track.J)
+    assert timo.shear_length == pytest.approx(math.sqrt(case_track.E * case_track.J / 2.5e8))
+    assert timo.elements_per_span == 30 and case_track.elements_per_span == 4
+    assert timo.replace(rotary_inertia=0.0).elements_per_span == 30  # the default, carried on
+    dip = interaction.cosine_dip(5.35, 1e-3)
+    default = interaction.run(timo, wheel, V300, dip).peak_increment()
+    fine = interaction.run(timo.replace(element_size=0.6 / 48), wheel, V300, dip).peak_increment()
+    assert abs(default / fine - 1) < 0.01
+    coarse = case_track.replace(element_size=0.15).replace(shear_stiffness=2.5e8)
+    assert coarse.elements_per_span == 4  # an element size given is kept
+    with pytest.raises(ValueError, match=r"element_size \[m\] must be in \(0, 0\.04008\] for a "
+                                         r"Timoshenko rail.*shear length.*got 0\.15"):
+        interaction.run(coarse, wheel, V300, dip)
+
+
 def _scaled(case_track, spacing):
     """The same smeared track (k = ρ/ℓ, m₀) on sleepers at another spacing."""
     f = spacing / case_track.spacing
@@ -429,6 +485,29 @@ def test_bad_parameters_name_parameter_unit_range_and_value(case_track):
         interaction.sampled_profile([0.0, 1.0, 1.0], [0.0, 1e-3, 0.0])
     with pytest.raises(TypeError):
         interaction.run(case_track, "wheel", 30.0, interaction.flat())
+    with pytest.raises(ValueError, match=r"mass \[kg\] must be a single number; got an array"):
+        interaction.Wheel([1000.0, 2000.0], Q)
+    with pytest.raises(ValueError, match=r"E \[Pa\] must be a single number"):
+        interaction.DiscreteTrack(**{**args, "E": np.array([210e9])})
+
+
+def test_refuses_a_profile_finer_than_any_speed_can_step(case_track, wheel):
+    """Its shortest feature sets the time step at every speed alike (20 steps along it, 40 by
+    default), so that a span's steps do not fall with speed: the profile is named, not a
+    speed that cannot help."""
+    s = np.arange(0.0, 0.2, 2e-5)
+    fine = interaction.sampled_profile(s, 1e-4 * np.sin(2 * np.pi * s / 0.1))
+    for speed in (50.0, 150.0, 400.0):
+        with pytest.raises(ValueError, match=r"the profile's shortest feature \[m\] .* must be at "
+                                             r"least 0\.0012 .*at any speed; got 0\.0004 "):
+            interaction.run(case_track, wheel, speed, fine)
+
+
+def test_moving_load_refuses_a_step_that_makes_a_span_too_long(case_track):
+    with pytest.raises(ValueError, match=r"time_step \[s\] must be a finite number in \[0\.003, .*"
+                                         r"got 1e-06\. At 0\.01 m/s a sleeper span takes more than "
+                                         r"20000 steps below it"):
+        interaction.moving_load(case_track, Q, 0.01, 0.6, time_step=1e-6)
 
 
 def test_refuses_a_time_step_it_cannot_resolve(case_track, wheel):

@@ -192,6 +192,11 @@ def test_bad_input(case_track, wheel):
     with pytest.raises(ValueError, match=r"wavelength \[m\] must be a finite number in \(0, inf\)"):
         model_comparison.one_dof_track_force(model_comparison.equivalent_one_dof(case_track, wheel),
                                              30.0, 0.0, 1e-3, [0.0])
+    for sagitta_zero in (lambda: model_comparison.increment_ratio(case_track, wheel, 83.3, 5.35, 0.0),
+                         lambda: model_comparison.increment_map(case_track, wheel, [83.3], [5.35], 0.0)):
+        with pytest.raises(ValueError, match=r"sagitta \[m\] must be a finite number in \(0, 0\.5\]; "
+                                             r"got 0\.0\. A ratio .* needs a dip"):
+            sagitta_zero()
     with pytest.raises(ValueError, match=r"sagitta \[m\]"):
         model_comparison.one_dof_contact_force(model_comparison.equivalent_one_dof(case_track, wheel),
                                                30.0, 10.0, -1.0, [0.0])
