@@ -28,7 +28,7 @@ def d():
 
 
 def test_the_softer_and_stiffer_tracks_change_the_bed_layers_and_m_track_follows(d):
-    """Ballast and subgrade ÷k and ×k, pad and sleeper as set; h_TRACK and m_TRACK by Eq. (3), (8)."""
+    """Ballast and subgrade ÷f_bed and ×f_bed, pad and sleeper as set; h_TRACK and m_TRACK by Eq. (3), (8)."""
     d.set(bed_factor=3.0, rail_pad=400.0, m0=300.0)
     v = d.values()
     tracks = d.tracks()
@@ -173,7 +173,7 @@ def test_natural_period_is_from_the_layers_and_masses(d):
 
 def test_labels_say_which_force_and_which_acceleration(d):
     left = [t.get_text() for t in d.ax.get_legend().get_texts()]
-    assert left == ["softer bed (÷k)", "as set", "stiffer bed (×k)", "into the track F", "wheel–rail contact P"]
+    assert left == ["softer bed (÷f_bed)", "as set", "stiffer bed (×f_bed)", "into the track F", "wheel–rail contact P"]
     assert "track's acceleration" in d.ax_a.get_ylabel() and "% of Q" in d.ax.get_ylabel()
     assert [line.get_linestyle() for line in d.contact_lines] == ["--"] * 3
     text = d.readout_rows()

@@ -148,7 +148,10 @@ def track_state(values, case=CASE_STUDY):
 
 
 def fmt(value, unit="", digits=4):
-    """A number for a read-out: significant digits, thin space, unit."""
+    """A number for a read-out: ``digits`` significant digits, trailing zeros kept (so that a
+    read-out does not change its precision as a slider moves), thin space, unit."""
     if not np.isfinite(value):
         return "—"
-    return f"{value:.{digits}g}\u2009{unit}".rstrip()
+    text = f"{value:#.{digits}g}"
+    mantissa, e, exponent = text.partition("e")
+    return f"{mantissa.rstrip('.')}{e}{exponent}\u2009{unit}".rstrip()

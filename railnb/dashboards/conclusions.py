@@ -26,7 +26,7 @@ from ._controls import defect_sliders, layer_sliders, mass_sliders, track_state,
 __all__ = ["ConclusionsDashboard", "VARIANTS", "BED_LAYERS", "SPEEDS_KMH", "CONTACT_SPEEDS_KMH",
            "variant_values"]
 
-#: The three tracks drawn: the bed divided by k, as set, multiplied by k.
+#: The three tracks drawn: the bed divided by f_bed, as set, multiplied by f_bed.
 VARIANTS = ("softer", "as set", "stiffer")
 #: The layers the softer and stiffer tracks change.
 BED_LAYERS = ("ballast", "subgrade")
@@ -81,8 +81,8 @@ class ConclusionsDashboard(Dashboard):
         self.case = case
         self.controls = {
             **defect_sliders(),
-            "bed_factor": slider("bed factor k [-]", 2.0, 1.1, 4.0, 0.05, ".2f",
-                                 tooltip="the softer and stiffer tracks: ballast and subgrade ÷k and ×k"),
+            "bed_factor": slider("bed factor f_bed [-]", 2.0, 1.1, 4.0, 0.05, ".2f",
+                                 tooltip="the softer and stiffer tracks: ballast and subgrade ÷f_bed and ×f_bed"),
             **layer_sliders(case),
             **mass_sliders(case),
             "Q": wheel_load_slider(case),
@@ -93,7 +93,7 @@ class ConclusionsDashboard(Dashboard):
     def build(self):
         self.ax, self.ax_a = self.fig.subplots(1, 2)
         colors = {"softer": "C0", "as set": "k", "stiffer": "C3"}
-        labels = {"softer": "softer bed (÷k)", "as set": "as set", "stiffer": "stiffer bed (×k)"}
+        labels = {"softer": "softer bed (÷f_bed)", "as set": "as set", "stiffer": "stiffer bed (×f_bed)"}
         self.lines, self.contact_lines, self.acc_lines, self.markers = [], [], [], []
         x, xc = SPEEDS_KMH, CONTACT_SPEEDS_KMH
         for name in VARIANTS:

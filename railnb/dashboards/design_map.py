@@ -278,7 +278,7 @@ class DesignMapDashboard(Dashboard):
         else:
             self.warn("")
         self.show_readout([
-            ("n = λ/(V T_n)", fmt(n)),
+            ("n = λ/(V T_n)", fmt(n, "", 5)),
             ("force into the track F_max/Q", fmt(100 * point.dynamic / Q, "%")),
             ("contact force P_max/Q", fmt(100 * at_contact.dynamic / Q, "%")),
             ("defect resonance speed V* (this λ)", fmt(at_vstar, "km/h")),

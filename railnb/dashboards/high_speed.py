@@ -200,7 +200,7 @@ class HighSpeedDashboard(Dashboard):
                 line.set_ydata(np.full_like(_MU, np.nan))
             self.warn(f"n = {s['n']:.0f} > {defect.N_MAX:g}: a quasi-static crossing, no dynamic "
                       "increment to speak of. Raise the speed or shorten the wavelength.")
-            self.show_readout([("n = T₁/T_n", fmt(s["n"])), *common])
+            self.show_readout([("n = T₁/T_n", fmt(s["n"], "", 5)), *common])
             return
         self.live.set_ydata(s["accel"])
         self.wheel.set_ydata(s["wheel_accel"])
@@ -224,7 +224,7 @@ class HighSpeedDashboard(Dashboard):
         accel, wheel = s["accel_max"] / units.G, s["wheel_accel_max"] / units.G
         self.show_readout(
             [
-                ("n = T₁/T_n", fmt(s["n"])),
+                ("n = T₁/T_n", fmt(s["n"], "", 5)),
                 ("T₁ = λ/V", fmt(1e3 * s["T1"], "ms")),
                 *common,
                 ("frequencies V/λ | 1/T_n", f"{1 / s['T1']:.3g} | {1 / s['Tn']:.3g}\u2009Hz"),

@@ -116,7 +116,7 @@ class IsolatedDefectDashboard(Dashboard):
             self.wheel_label.set_visible(False)
             self.warn(f"n = {s['n']:.0f} is beyond {defect.N_MAX:g}: the wheel follows the slow "
                       "defect quasi-statically (y ≈ 0). Raise the speed or shorten the wavelength.")
-            rows = [("n = T₁/T_n", fmt(s["n"]))]
+            rows = [("n = T₁/T_n", fmt(s["n"], "", 5))]
         else:
             self.warn("")
             self.live.set_ydata(s["y"])
@@ -136,7 +136,7 @@ class IsolatedDefectDashboard(Dashboard):
                 self.wheel_label.set_visible(False)
                 self.ax.set_ylim(-1.6, 1.6)  # Figure 1's frame
             rows = [
-                ("n = T₁/T_n", fmt(s["n"])),
+                ("n = T₁/T_n", fmt(s["n"], "", 5)),
                 ("max y (Table 1)", fmt(s["peak"]) + f" at μ = {s['mu_peak']:.3f}"),
                 ("track z_max = α·(m_NSM/M)·max y", fmt(scale * s["peak"], "mm")),
                 ("y(μ = 1)  |  track z(μ = 1)", f"{s['y'][-1]:.4g}  |  {scale * s['y'][-1]:.4g}\u2009mm"),

@@ -652,7 +652,7 @@ class ModelLadderDashboard(Dashboard):
     def _readout(self, st, cmp):
         one, t, w = st["one_dof"], st["track"], st["wheel"]
         rows = [
-            ("n = λ/(V T_n); f₁ = V/λ", f"{fmt(st['n'])}; {fmt(st['speed'] / st['wavelength'], 'Hz')}"),
+            ("n = λ/(V T_n); f₁ = V/λ", f"{fmt(st['n'], '', 5)}; {fmt(st['speed'] / st['wavelength'], 'Hz')}"),
             ("h_TRACK; m_TRACK", f"{fmt(units.n_per_m_to_kn_per_mm(one.h_track), 'kN/mm')}; "
                                  f"{fmt(units.kg_to_tonne(one.m_track), 't')}"),
             ("T_n; ζ (pads, ballast)", f"{fmt(one.natural_period * 1e3, 'ms')}; {fmt(one.damping_ratio, '', 3)}"),

@@ -265,7 +265,7 @@ class PassageDashboard(Dashboard):
         self.contact_overall_min.set_ydata(cspec.overall_min)
         self.contact_lift.set_ydata([-s["Q"] / s["F0"]] * 2)
         self.lift_line.set_ydata([-s["Q"] / 1e3] * 2)
-        rows = [("n = T₁/T_n", fmt(s["n"])), ("T₁ = λ/V", fmt(s["T1"] * 1e3, "ms")),
+        rows = [("n = T₁/T_n", fmt(s["n"], "", 5)), ("T₁ = λ/V", fmt(s["T1"] * 1e3, "ms")),
                 ("forcing 1/T₁, natural 1/T_n", f"{fmt(1 / s['T1'], 'Hz')}, {fmt(1 / s['Tn'], 'Hz')}"),
                 ("T_n", fmt(s["Tn"] * 1e3, "ms")),
                 ("h_TRACK", fmt(units.n_per_m_to_kn_per_mm(ts.h), "kN/mm")),
