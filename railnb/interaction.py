@@ -193,7 +193,12 @@ class DiscreteTrack:
     supports (1425 Hz for UIC60 at 0.6 m; shear lowers it towards the ~1 kHz usually
     quoted). The model is a ring: no ends to reflect waves; its length is checked
     against the decay of the static deflection line (at 15 L from the load, half the
-    shortest ring, e^{-15}) and doubled in the tests (the peak force moves < 0.1 %).
+    shortest ring, e^{-15}) and doubled in the tests (the peak force moves < 0.1 %). That
+    holds with the pads' and the foundation's damping; without it the waves a wheel sends
+    out run round the ring and come back, and the result depends a little on the ring's
+    length (undamped, between the default ring and one twice as long: 0.3 % of the peak
+    force over a 2 m, 0.5 mm dip at 20 m/s, 0.4 % of a moving load's deflection at 50 m/s):
+    for a lightly damped track, double ``length`` and compare.
 
     Examples
     --------
@@ -777,8 +782,11 @@ def run(track, wheel, speed, profile, sleeper_offset=0.0, *, time_step=None, bef
     wheel : Wheel
         The wheel.
     speed : float
-        Running speed V, in (0, 0.9·c_cr) with c_cr = (4kEJ/m_r²)^¼ the smeared
-        track's critical speed. [m/s]
+        Running speed V, in (0, 0.9·V_s) with V_s = (4kEJ/(m_r + m_s/ℓ)²)^¼ the critical
+        speed of the rail with its sleepers' mass spread along it (378 m/s for the case
+        study). The track critical speed c_cr = (4kEJ/m_r²)^¼ of the rail alone, 774 m/s,
+        would admit speeds past the discrete track's own resonance: a moving load deflects
+        it most, 1.11× static, near 280 m/s. [m/s]
     profile : Profile
         The dip under the wheel (:func:`cosine_dip`, :func:`dipped_joint`,
         :func:`sampled_profile`, :func:`flat`).
@@ -813,8 +821,11 @@ def run(track, wheel, speed, profile, sleeper_offset=0.0, *, time_step=None, bef
     The run starts in equilibrium, not dropped onto the rail: by default in the
     periodic steady state of the wheel running on the perfect rail (harmonic balance
     over one span with the contact linearised about Q; the contact force then repeats
-    from sleeper to sleeper within 1 % of its ripple from the first span on); far
-    from the defect P equals Q up to the sleeper-passing ripple.
+    from sleeper to sleeper within 1 % of its ripple from the first span on, from about
+    10 m/s up; slower, where the ripple is a few newtons, the first span is off by a
+    fraction of a newton: 0.6 N of 5 N at 2 m/s); far from the defect P equals Q up to
+    the sleeper-passing ripple. A run that ends with the wheel in the air is refused
+    (its landing would be missed): give it a longer ``after``.
 
     Examples
     --------
@@ -832,10 +843,12 @@ def run(track, wheel, speed, profile, sleeper_offset=0.0, *, time_step=None, bef
         raise TypeError(f"wheel must be a Wheel; got {type(wheel).__name__}")
     if not isinstance(profile, Profile):
         raise TypeError(f"profile must be a Profile; got {type(profile).__name__}")
-    c_cr = (4 * track.rho_total / track.spacing * track.E * track.J / track.rail_mass**2) ** 0.25
-    V = _scalar("speed", speed, "m/s", 0.0, 0.9 * c_cr, low_open=True,
-                hint=f"The model is for speeds well below the track's critical speed "
-                f"c_cr = {c_cr:.4g} m/s.")
+    mass = track.rail_mass + track.sleeper_mass / track.spacing  # rail and sleepers, per metre
+    v_s = (4 * track.rho_total / track.spacing * track.E * track.J / mass**2) ** 0.25
+    V = _scalar("speed", speed, "m/s", 0.0, 0.9 * v_s, low_open=True,
+                hint=f"The model is for speeds below V_s = {v_s:.4g} m/s, the critical speed of "
+                f"the rail with its sleepers' mass spread along it (the discrete track deflects "
+                f"most below it).")
     offset = _scalar("sleeper_offset", sleeper_offset, "m")
     after = _scalar("after", after, "m", 0.0)
     if contact not in ("hertz", "linear"):
@@ -874,6 +887,13 @@ def run(track, wheel, speed, profile, sleeper_offset=0.0, *, time_step=None, bef
                            wheel=(wheel.mass, wheel._suspension()), hertz=wheel.hertz_constant,
                            load=wheel.load, linear=(contact == "linear"), cut=_cut(track, wheel),
                            steady=(start == "steady"))
+    if out["lost_contact"][-1]:
+        touching = np.flatnonzero(~out["lost_contact"])
+        lift = s[touching[-1] + 1] if touching.size else s[0]
+        raise ValueError(
+            f"after [m] must be longer than {after:g}: the wheel, in the air since s = {lift:.3f} m, "
+            f"has not landed when the run ends at s = {s[-1]:.3f} m, and its landing (the largest "
+            f"force) would be missed; got {after!r}.")
     j0, j1 = math.ceil((s0 - offset) / track.spacing), math.floor((s1 - offset) / track.spacing)
     sleepers = np.arange(j0, j1 + 1) * track.spacing + offset
     return RunResult(s=s, t=t, contact_force=out["contact_force"],

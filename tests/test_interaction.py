@@ -497,7 +497,7 @@ def test_refuses_a_profile_finer_than_any_speed_can_step(case_track, wheel):
     speed that cannot help."""
     s = np.arange(0.0, 0.2, 2e-5)
     fine = interaction.sampled_profile(s, 1e-4 * np.sin(2 * np.pi * s / 0.1))
-    for speed in (50.0, 150.0, 400.0):
+    for speed in (50.0, 150.0, 300.0):
         with pytest.raises(ValueError, match=r"the profile's shortest feature \[m\] .* must be at "
                                              r"least 0\.0012 .*at any speed; got 0\.0004 "):
             interaction.run(case_track, wheel, speed, fine)
@@ -508,6 +508,28 @@ def test_moving_load_refuses_a_step_that_makes_a_span_too_long(case_track):
                                          r"got 1e-06\. At 0\.01 m/s a sleeper span takes more than "
                                          r"20000 steps below it"):
         interaction.moving_load(case_track, Q, 0.01, 0.6, time_step=1e-6)
+
+
+def test_moving_load_deflects_the_discrete_track_most_below_the_speed_limit_of_run(case_track):
+    """What run's speed limit (0.9 V_s, V_s the critical speed of the rail with its sleepers'
+    mass) is set against: the discrete track's own resonance, where a moving load deflects it
+    most (1.11× static near 280 m/s for the case study), lies below it; the track critical
+    speed c_cr of the rail alone (774 m/s) is far above."""
+    static = case_track.static_deflection(Q, np.array([0.0, case_track.spacing / 2])).mean()
+    speeds = np.array([100.0, 200.0, 250.0, 280.0, 310.0, 340.0])
+    amplification = [interaction.moving_load(case_track, Q, v, 1.2)["rail_deflection"].max() / static
+                     for v in speeds]
+    assert speeds[int(np.argmax(amplification))] == 280.0 and round(max(amplification), 2) == 1.11
+    with pytest.raises(ValueError, match=r"speed \[m/s\]"):
+        interaction.run(case_track, interaction.Wheel(1000.0, Q), 345.0, interaction.flat())
+
+
+def test_refuses_a_run_that_ends_with_the_wheel_in_the_air(case_track, wheel):
+    """A 50 mrad joint at 300 km/h: the wheel is still flying when the run ends, 3 m after the
+    joint; its landing, the largest force, would be missed, so the run is refused."""
+    with pytest.raises(ValueError, match=r"after \[m\] must be longer than 3: the wheel, in the air "
+                                         r"since s = .* has not landed when the run ends"):
+        interaction.run(case_track, wheel, V300, interaction.dipped_joint(0.05))
 
 
 def test_refuses_a_time_step_it_cannot_resolve(case_track, wheel):
@@ -522,6 +544,9 @@ def test_refuses_elements_too_coarse_and_speeds_near_critical(case_track, wheel)
     coarse = case_track.replace(element_size=0.6)
     with pytest.raises(ValueError, match=r"element_size \[m\].*elements per bending wavelength"):
         interaction.run(coarse, wheel, V300, interaction.cosine_dip(5.35, 1e-3))
+    with pytest.raises(ValueError, match=r"speed \[m/s\] must be a finite number in \(0, 340\.24\d\]; got 345\.0\..*"
+                                         r"below V_s = 378 m/s, the critical speed of the rail with its sleepers"):
+        interaction.run(case_track, wheel, 345.0, interaction.cosine_dip(5.35, 1e-3))
     with pytest.raises(ValueError, match=r"speed \[m/s\].*critical speed"):
         interaction.run(case_track, wheel, 800.0, interaction.cosine_dip(5.35, 1e-3))
     with pytest.raises(ValueError, match=r"speed \[m/s\] must be at least .*moving_load"):
