@@ -155,7 +155,7 @@ class DesignMapDashboard(Dashboard):
         la.set_xlim(*MAP_SPEED_KMH)
         la.set_xlabel("speed V [km/h]")
         la.set_ylabel("load [kN]")
-        la.legend(loc="lower right", fontsize="x-small", framealpha=0.9)
+        la.legend(loc="lower right", fontsize="x-small", framealpha=0.9, ncol=2)  # under the sleeper line
 
     def animated_artists(self):
         return [self.image, self.critical, self.marker, self.static_fill, self.semi_fill,

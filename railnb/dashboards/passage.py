@@ -120,7 +120,7 @@ class PassageDashboard(Dashboard):
         self.lift_line = fa.axhline(-1.0, color="C4", lw=1.0, ls=":", label="P = −Q: lift-off")
         fa.set_xlabel("μ = x/λ = t/T₁   (defect: 0–1, then free vibration)")
         fa.set_ylabel("force increment [kN]")
-        fa.legend(loc="upper left", fontsize="x-small")
+        fa.legend(loc="upper right", fontsize="x-small")  # the largest peaks are on the dip, left
 
         sp = self.spec
         sp.axhline(0.0, color="0.6", lw=0.8)
