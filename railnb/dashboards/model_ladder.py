@@ -527,7 +527,8 @@ class ModelLadderDashboard(Dashboard):
                                       label="paper: force into the track Q + h·z + Γż")
         ax.set_ylabel("force [kN]")
         ax.set_title("contact force Q + P and force into the track Q + F", fontsize="medium")
-        ax.legend(loc="upper left", fontsize="x-small", framealpha=0.9, ncol=2)
+        # one column: in two, at a laptop's width with the file browser open, it reached past the axes
+        ax.legend(loc="upper left", fontsize="x-small", framealpha=0.9)
         ax.tick_params(labelbottom=False)
 
         (self.beam_seat,) = sa.plot(nan, nan, color="C3", lw=1.2,
@@ -557,7 +558,7 @@ class ModelLadderDashboard(Dashboard):
         (self.beam_deflection,) = wa.plot([np.nan], [np.nan], "o", color="C3", ms=7,
                                           label="beam: mean under the wheel, perfect rail")
         wa.set_xlim(v[0], v[-1])
-        wa.set_ylim(0.0, 4.2)
+        wa.set_ylim(0.0, 5.0)  # room above ζ_W = 0.05's peak (3.8) for the legend
         wa.set_xlabel("V / c_cr (c_cr: the track critical speed)")
         wa.set_ylabel("rail deflection / static")
         wa.set_title("a load moving on the Winkler rail", fontsize="medium")
