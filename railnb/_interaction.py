@@ -26,8 +26,9 @@ carries what the contact needs:
   as a spring (doubling or halving ``cut`` moves the peak force by < 0.05 %). The residual
   includes the element's own share under a load between its nodes (the element clamped at
   both ends, :meth:`BlochTrack.interior_compliance`), which the shape functions, those of
-  the unloaded beam, leave out: with it the static deflection is exact anywhere, and the
-  contact force does not ripple as the wheel passes the elements.
+  the unloaded beam, leave out: with it the static deflection is exact anywhere, and on the
+  Euler–Bernoulli rail the contact force no longer ripples as the wheel passes the elements
+  (a Timoshenko rail's softer elements need more of them: :class:`DiscreteTrack`).
 * **Exact integration between steps.** Each kept mode is a first-order linear equation
   η' = λη + I(x(t))·P(t); with the modal load I·P taken linear over a step (first-order
   hold) its solution over Δt is exact: unconditionally stable, no numerical damping, no
@@ -210,8 +211,8 @@ class BlochTrack:
         x = np.mod(x, ring)
         pos = x / self.h
         k = np.floor(pos).astype(int)
-        xi = pos - k
-        k = np.minimum(k, self.e * self.n_spans - 1)
+        k = np.minimum(k, self.e * self.n_spans - 1)  # x at (or a rounding under) the ring's end
+        xi = pos - k  # after the clamp: there the end of the last element, not its start
         cell, elem = np.divmod(k, self.e)
         last = elem == self.e - 1
         dofs = np.stack([2 * elem, 2 * elem + 1, np.where(last, 0, 2 * elem + 2),
@@ -282,8 +283,8 @@ class BlochTrack:
         static far above the contact's dynamics (the clamped element's first mode is tens
         of kHz), so it also belongs in the static residual of the time loop. Without it
         the contact force rippled at the element-passing frequency (by up to 21 % of its
-        sleeper-passing ripple on the Euler–Bernoulli rail and 2.8× on the Timoshenko
-        rail, whose shear kinks the deflection under the load)."""
+        sleeper-passing ripple on the Euler–Bernoulli rail at ℓ/4, and 2.5 times the converged
+        ripple on the Timoshenko rail, whose shear kinks the deflection under the load)."""
         f = self.load_vectors(x) if f is None else f
         u = np.einsum("qab,nqb->nqa", self.Kinv, f)
         nodal = (np.einsum("nqa,nqa->nq", np.conj(f), u).real * self.weights).sum(axis=1)
@@ -297,7 +298,9 @@ class BlochTrack:
         inverted; a³b³/(3EJh³) for Euler–Bernoulli. 0 at the nodes."""
         xi = self.locate(x)[0]
         a, b = xi * self.h, (1.0 - xi) * self.h
-        inside = (a > 0.0) & (b > 0.0)
+        # at a node, or so near one that a³b³ is below any rounding of the nodal part (and
+        # the 2 × 2 stiffness would overflow): 0
+        inside = (np.minimum(xi, 1.0 - xi) > 1e-9)
         a, b = np.where(inside, a, 1.0), np.where(inside, b, 1.0)
 
         def part(length, sign):  # the element of this length: its shared node's block
@@ -467,8 +470,9 @@ def hold_weights(lam, dt):
     With z = λΔt, e = eᶻ, a1 = Δt φ₂(z) and a0 = Δt (φ₁(z) − φ₂(z)), where
     φ₁ = (eᶻ − 1)/z and φ₂ = (eᶻ − 1 − z)/z². For |z| < 1 φ₂ is summed as its series
     Σ zʲ/(j + 2)! and φ₁ = 1 + z φ₂: the quotients there would lose about −log₁₀|z|² of
-    the 16 digits to cancellation (2e-8 of φ₂ at |z| = 1e-4). Above it they lose a few
-    units of rounding at most, the modes being damped (|eᶻ| ≤ 1)."""
+    the 16 digits to cancellation (2e-8 of φ₂ at |z| = 1e-4). Above it φ₁ and φ₂ lose a few
+    units of rounding at most, the modes being damped (|eᶻ| ≤ 1); a0 ∝ φ₁ − φ₂ about |z|
+    units (2.6e-15 at z = −50), which the fast modes' quasi-static response does not feel."""
     z = lam * dt
     e = np.exp(z)
     small = np.abs(z) < _SERIES_BELOW

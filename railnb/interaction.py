@@ -124,10 +124,30 @@ _MIN_PER_PERIOD = 10  # steps per pinned–pinned and per contact period: refuse
 _DEFAULT_PER_PERIOD = 20
 _MIN_PER_FEATURE = 20  # steps along the profile's shortest feature
 _MIN_PER_WAVE = 8  # elements per bending wavelength at the highest resolved frequency
-# A Timoshenko rail converges more slowly in the elements (its shear kinks the rail under the
-# wheel): the contact force needs elements of a fraction of the shear length √(EJ/κGA).
-_SHEAR_LENGTH_PER_ELEMENT = 8  # the default element: 1/8 of it (ℓ/30 for UIC60 at 0.6 m)
-_MIN_SHEAR_LENGTH_PER_ELEMENT = 4  # refused above 1/4 of it
+# A rail element's interior is taken quasi-statically (its share under the load, clamped at
+# both ends, BlochTrack.interior_compliance): the clamped element's first mode must lie well
+# above the highest frequency the model resolves. On the Euler–Bernoulli rail ℓ/4 puts it 9×
+# above for the case study; a Timoshenko rail's shear lowers it (UIC60: ℓ/4 only 1.2×, and the
+# contact force then converged slowly in the elements), so its elements follow from it.
+_ELEMENT_OVER_CUT = 8  # a Timoshenko rail's default element: its clamped mode ≥ 8× the cut
+_MIN_ELEMENT_OVER_CUT = 4  # refused below 4×
+
+
+def _clamped_element_frequency(EJ, m, shear, h):
+    """First mode of a rail element of length h clamped at both ends, Dunkerley's estimate from
+    its bending, 22.37/h²·√(EJ/m), and, with a shear stiffness, its shear, π/h·√(κGA/m). [rad/s]"""
+    bending = 22.373 / h**2 * math.sqrt(EJ / m)
+    if shear is None:
+        return bending
+    return 1.0 / math.sqrt(1.0 / bending**2 + m * h * h / (math.pi**2 * shear))
+
+
+def _longest_element(EJ, m, shear, omega):
+    """The longest element whose clamped mode (:func:`_clamped_element_frequency`) is ≥ omega:
+    the root of a h⁴ + b h² = 1/ω², a = m/(22.37² EJ), b = m/(π² κGA). [m]"""
+    a = m / (22.373**2 * EJ)
+    b = 0.0 if shear is None else m / (math.pi**2 * shear)
+    return math.sqrt((-b + math.sqrt(b * b + 4.0 * a / omega**2)) / (2.0 * a))
 _MIN_RING = 30.0  # ring length in characteristic lengths L of the Zimmermann beam
 _DEFAULT_RING = 60.0
 _MAX_PER_SPAN = 20000  # steps per sleeper span: below ~1 m/s the coefficient tables grow too big
@@ -180,8 +200,9 @@ class DiscreteTrack:
     rotary_inertia : float, optional
         ρJ of the rail, the rotary inertia per metre (Timoshenko; 0 by default). [kg·m]
     element_size : float, optional
-        Largest rail element; default ℓ/4, and for a Timoshenko rail 1/8 of its shear length
-        √(EJ/κGA) (ℓ/30 for UIC60 at 0.6 m; :func:`run` refuses more than 1/4 of it). [m]
+        Largest rail element; default ℓ/4, and for a Timoshenko rail the longest whose first
+        mode, clamped at both ends, is 8× above the highest frequency the model resolves for
+        the rail's f_pp (ℓ/27 for UIC60 at 0.6 m; :func:`run` refuses it below 4×). [m]
     length : float, optional
         Length of the ring of spans the track is modelled on; default 60
         characteristic lengths L = (4EJℓ/ρ_total)^¼ (51.6 m for the case study),
@@ -197,7 +218,7 @@ class DiscreteTrack:
     holds with the pads' and the foundation's damping; without it the waves a wheel sends
     out run round the ring and come back, and the result depends a little on the ring's
     length (undamped, between the default ring and one twice as long: 0.3 % of the peak
-    force over a 2 m, 0.5 mm dip at 20 m/s, 0.4 % of a moving load's deflection at 50 m/s):
+    increment over a 2 m, 0.5 mm dip at 20 m/s, 0.4 % of a moving load's deflection at 50 m/s):
     for a lightly damped track, double ``length`` and compare.
 
     Examples
@@ -231,9 +252,11 @@ class DiscreteTrack:
         self._element_size = element_size  # as given: None follows the rail's default
         if element_size is None:
             self.elements_per_span = 4
-            if self.shear_stiffness is not None:  # a Timoshenko rail: per its shear length
-                per = self.shear_length / _SHEAR_LENGTH_PER_ELEMENT
-                self.elements_per_span = max(4, int(math.ceil(self.spacing / per - 1e-9)))
+            if self.shear_stiffness is not None:  # a Timoshenko rail: by its clamped element
+                cut = 2 * math.pi * 4 * self.pinned_pinned_frequency  # the model's cut, for f_pp
+                most = _longest_element(self.E * self.J, self.rail_mass, self.shear_stiffness,
+                                        _ELEMENT_OVER_CUT * cut)
+                self.elements_per_span = max(4, int(math.ceil(self.spacing / most - 1e-9)))
         else:
             size = _scalar("element_size", element_size, "m", 0.0, self.spacing, low_open=True,
                            hint="An element cannot be longer than a span.")
@@ -756,13 +779,16 @@ def _resolution(track, wheel, speed, profile, time_step):
             f"{_MIN_PER_WAVE} elements per bending wavelength ({wave:.4g} m at {f_max:.0f} Hz); "
             f"got {track.element_size!r}.")
     if track.shear_stiffness is not None:
-        most = track.shear_length / _MIN_SHEAR_LENGTH_PER_ELEMENT
+        cut = _cut(track, wheel)
+        most = _longest_element(track.E * track.J, track.rail_mass, track.shear_stiffness,
+                                _MIN_ELEMENT_OVER_CUT * cut)
         if track.element_size > most * (1 + 1e-12):
             raise ValueError(
-                f"element_size [m] must be in (0, {most:.4g}] for a Timoshenko rail, to give at "
-                f"least {_MIN_SHEAR_LENGTH_PER_ELEMENT} elements per shear length √(EJ/κGA) "
-                f"({track.shear_length:.4g} m; its default is 1/{_SHEAR_LENGTH_PER_ELEMENT} of it); "
-                f"got {track.element_size!r}.")
+                f"element_size [m] must be in (0, {most:.4g}] for this Timoshenko rail: an element "
+                f"clamped at both ends must vibrate at least {_MIN_ELEMENT_OVER_CUT}× above the "
+                f"highest frequency the model resolves ({cut / (2 * math.pi):.0f} Hz), as its interior "
+                f"is taken quasi-statically (the default puts it {_ELEMENT_OVER_CUT}× above); got "
+                f"{track.element_size:.4g} (ℓ/{track.elements_per_span}).")
     return dt
 
 

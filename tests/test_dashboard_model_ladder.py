@@ -317,3 +317,18 @@ def test_workers_ignore_interrupts_and_yield_to_the_kernel():
     pool = model_ladder._pool()
     assert pool.submit(os.nice, 0).result(timeout=120) == min(os.nice(0) + _ladder_runs.NICENESS, 19)
     assert pool.submit(signal.getsignal, signal.SIGINT).result(timeout=120) is signal.SIG_IGN
+
+
+def test_a_wheel_still_flying_at_the_runs_end_runs_on_until_it_lands(dash):
+    """400 km/h over a 3 m, 10 mm dip (a corner of the sliders): 3 m after the dip the wheel is
+    still in the air, which interaction.run refuses; the dashboard's dip run goes on, twice as
+    long at a time, until it has landed, and the comparison keeps its window."""
+    dash.set(speed=400.0, wavelength=3.0, sagitta=10.0)
+    try:
+        beam = model_ladder._compute_here(dash.job())
+        assert beam.dip is not None and beam.dip.s[-1] > beam.flat.s[-1]
+        assert not beam.dip.lost_contact[-1] and len(beam.dip.landing_forces) == len(beam.dip.flights)
+        cmp = dash.beam_comparison(beam)
+        assert np.isfinite(cmp["beam"]) and cmp["landing"] > 3 * beam.dip.load
+    finally:
+        dash.set(**FAST, sagitta=1.0)

@@ -311,3 +311,14 @@ def test_a_memo_computes_once_per_key_and_forgets_when_full():
     compute(3)  # full: forgets 1 and 2
     compute(1)
     assert calls == [1, 2, 3, 1]
+
+
+def test_readout_numbers_keep_their_digits():
+    """A read-out keeps its significant digits as a slider moves (trailing zeros stay), shows
+    whole numbers from 10^digits up without an exponent, never "-0" or a trailing point."""
+    from railnb.dashboards._controls import fmt
+
+    assert fmt(0.069, "mm") == "0.06900\u2009mm" and fmt(0.0693, "mm") == "0.06930\u2009mm"
+    assert [fmt(v) for v in (64.2, 1123.0, 9999.5, 12345.6, 1e7)] == ["64.20", "1123", "10000", "12346", "10000000"]
+    assert [fmt(v) for v in (-0.0, 1e-7, float("nan"), float("inf"))] == ["0.000", "1.000e-07", "—", "—"]
+    assert fmt(2.500426, "", 5) == "2.5004" and not fmt(100.0).endswith(".")

@@ -130,6 +130,10 @@ def test_static_deflection_between_the_nodes_does_not_depend_on_the_elements(cas
     np.testing.assert_allclose(bloch.interior_compliance(a),
                                a**3 * b**3 / (3 * bloch.EI * bloch.h**3), rtol=1e-12)
     assert bloch.interior_compliance(np.array([0.0, bloch.h]))[0] == 0.0
+    # a load a rounding off a sleeper, on either side of the ring's seam, is on the sleeper
+    # (no NaN from a tiny element part, no jump to the next node)
+    near = t.static_deflection(Q, np.array([1e-80, -1e-300, np.nextafter(t.length, 0.0), t.length]))
+    np.testing.assert_allclose(near, t.static_deflection(Q, 0.0), rtol=1e-12)
 
 
 def test_sleeper_passing_ripple_is_converged_at_the_default_elements(case_track, wheel):
@@ -146,23 +150,27 @@ def test_sleeper_passing_ripple_is_converged_at_the_default_elements(case_track,
     assert abs(default / fine - 1) < 0.015
 
 
-def test_timoshenko_rail_gets_elements_of_its_shear_length(case_track, wheel):
-    """A Timoshenko rail converges more slowly in the elements: by default 1/8 of its shear
-    length √(EJ/κGA) (30 a span for UIC60), where the paper's 5.35 m dip at 300 km/h is
-    within 1 % of ℓ/48 (ℓ/4, before the elements' own share under the load, gave 13.9 kN:
-    60 % above it); more than 1/4 of it is refused."""
+def test_timoshenko_rail_gets_elements_that_its_shear_leaves_quasi_static(case_track, wheel):
+    """An element's interior is taken quasi-statically, so its first mode clamped at both ends
+    must lie well above what the model resolves: by default 8×, 4 elements a span on the
+    Euler–Bernoulli rail (9×) and 27 on UIC60's Timoshenko rail (its shear puts ℓ/4 at 1.2×),
+    where the paper's 5.35 m dip at 300 km/h is within 1 % of ℓ/48 (ℓ/4, before the elements'
+    own share under the load, gave 13.9 kN: 60 % above it); below 4× is refused. A stiff shear
+    asks for no more than the Euler–Bernoulli rail does."""
     timo = case_track.replace(shear_stiffness=2.5e8, rotary_inertia=7850 * case_track.J)
     assert timo.shear_length == pytest.approx(math.sqrt(case_track.E * case_track.J / 2.5e8))
-    assert timo.elements_per_span == 30 and case_track.elements_per_span == 4
-    assert timo.replace(rotary_inertia=0.0).elements_per_span == 30  # the default, carried on
+    assert timo.elements_per_span == 27 and case_track.elements_per_span == 4
+    assert timo.replace(rotary_inertia=0.0).elements_per_span == 27  # the default, carried on
+    assert case_track.replace(shear_stiffness=1e12).elements_per_span == 4
     dip = interaction.cosine_dip(5.35, 1e-3)
     default = interaction.run(timo, wheel, V300, dip).peak_increment()
     fine = interaction.run(timo.replace(element_size=0.6 / 48), wheel, V300, dip).peak_increment()
     assert abs(default / fine - 1) < 0.01
     coarse = case_track.replace(element_size=0.15).replace(shear_stiffness=2.5e8)
     assert coarse.elements_per_span == 4  # an element size given is kept
-    with pytest.raises(ValueError, match=r"element_size \[m\] must be in \(0, 0\.04008\] for a "
-                                         r"Timoshenko rail.*shear length.*got 0\.15"):
+    with pytest.raises(ValueError, match=r"element_size \[m\] must be in \(0, 0\.0446\d\] for this "
+                                         r"Timoshenko rail: an element clamped at both ends must "
+                                         r"vibrate at least 4× above .*got 0\.15 \(ℓ/4\)"):
         interaction.run(coarse, wheel, V300, dip)
 
 

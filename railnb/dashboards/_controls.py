@@ -152,6 +152,9 @@ def fmt(value, unit="", digits=4):
     read-out does not change its precision as a slider moves), thin space, unit."""
     if not np.isfinite(value):
         return "—"
+    value = float(value) + 0.0  # no "-0.000"
+    if 10.0 ** digits - 0.5 <= abs(value) < 1e9:  # a whole number, not 1.000e+04
+        return f"{value:.0f}\u2009{unit}".rstrip()
     text = f"{value:#.{digits}g}"
     mantissa, e, exponent = text.partition("e")
     return f"{mantissa.rstrip('.')}{e}{exponent}\u2009{unit}".rstrip()

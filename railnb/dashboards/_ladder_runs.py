@@ -71,7 +71,8 @@ def _track(keywords):
 
 def run_part(job, part, time_step=None):
     """Run one part of ``job``: ``"dip"`` (the cosine dip) or ``"flat"`` (a perfect rail of the
-    same length, the reference). Returns (RunResult, seconds it took)."""
+    same length, the reference). A dip whose wheel is still in the air when the run ends runs
+    on, twice as long, up to :data:`_LONGER_RUNS` times. Returns (RunResult, seconds it took)."""
     start = time.perf_counter()
     track = _track(job.track)
     wheel = interaction.Wheel(**dict(job.wheel))
@@ -81,8 +82,23 @@ def run_part(job, part, time_step=None):
         profile = interaction.flat(job.wavelength)
     else:
         raise ValueError(f"part must be 'dip' or 'flat'; got {part!r}")
-    result = interaction.run(track, wheel, job.speed, profile, after=job.after, time_step=time_step)
+    after = job.after
+    for _ in range(_LONGER_RUNS):
+        try:
+            result = interaction.run(track, wheel, job.speed, profile, after=after, time_step=time_step)
+            break
+        except ValueError as exc:  # still in the air at the end: run on until it has landed
+            if "has not landed" not in str(exc):
+                raise
+            after *= 2.0
+    else:
+        result = interaction.run(track, wheel, job.speed, profile, after=after, time_step=time_step)
     return result, time.perf_counter() - start
+
+
+#: How often a dip's run is made twice as long when the wheel has not landed by its end (the
+#: dashboard's window stays λ + ``after``; the landing force is the whole run's).
+_LONGER_RUNS = 3
 
 
 #: How much lower a worker process's scheduling priority is than the kernel's (Unix ``nice``).

@@ -370,13 +370,15 @@ class ModelLadderDashboard(Dashboard):
         if beam is None or beam.dip is None:
             return None
         job, dip, flat = beam.job, beam.dip, beam.flat
-        window = (dip.s >= 0) & (dip.s <= job.wavelength + job.after)
+        n = min(dip.s.size, flat.s.size)  # the dip's run goes on where its wheel had not landed
+        s, contact = dip.s[:n], dip.contact_force[:n]
+        window = (s >= 0) & (s <= job.wavelength + job.after)
         one = model_comparison.equivalent_one_dof(interaction.DiscreteTrack(**dict(job.track)),
                                                   interaction.Wheel(**dict(job.wheel)))
         paper = float(model_comparison.one_dof_contact_force(one, job.speed, job.wavelength, job.sagitta,
-                                                             dip.s[window]).max())
-        from_flat = float((dip.contact_force - flat.contact_force)[window].max())
-        from_load = float((dip.contact_force - dip.load)[window].max())
+                                                             s[window]).max())
+        from_flat = float((contact - flat.contact_force[:n])[window].max())
+        from_load = float((contact - dip.load)[window].max())
         mean_deflection = float(np.mean(flat.rail_deflection))
         return {
             "paper": paper, "beam": from_flat, "beam_from_load": from_load,
@@ -385,7 +387,7 @@ class ModelLadderDashboard(Dashboard):
             "lost_contact": bool(dip.lost_contact.any()),
             "flight": float(dip.lost_contact.sum() * dip.speed * dip.time_step),
             "landing": max(dip.landing_forces) if dip.landing_forces else float("nan"),
-            "rail_seat_max": float(dip.rail_seat_force[window].max()),
+            "rail_seat_max": float(dip.rail_seat_force[:n][window].max()),
             "ripple": float(np.ptp(flat.contact_force[flat.s < 0])),
             "deflection_ratio": mean_deflection / interaction.DiscreteTrack(**dict(job.track)).smeared_deflection(
                 dip.load),
