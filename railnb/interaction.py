@@ -850,8 +850,9 @@ def run(track, wheel, speed, profile, sleeper_offset=0.0, *, time_step=None, bef
     from sleeper to sleeper within 1 % of its ripple from the first span on, from about
     10 m/s up; slower, where the ripple is a few newtons, the first span is off by a
     fraction of a newton: 0.6 N of 5 N at 2 m/s); far from the defect P equals Q up to
-    the sleeper-passing ripple. A run that ends with the wheel in the air is refused
-    (its landing would be missed): give it a longer ``after``.
+    the sleeper-passing ripple. A run that ends with the wheel in the air, or before its
+    last landing's force has peaked, is refused (that peak would be missed): give it a
+    longer ``after``.
 
     Examples
     --------
@@ -920,6 +921,14 @@ def run(track, wheel, speed, profile, sleeper_offset=0.0, *, time_step=None, bef
             f"after [m] must be longer than {after:g}: the wheel, in the air since s = {lift:.3f} m, "
             f"has not landed when the run ends at s = {s[-1]:.3f} m, and its landing (the largest "
             f"force) would be missed; got {after!r}.")
+    lost = out["lost_contact"]
+    if lost.any():  # the last landing's force must have peaked before the run ends
+        landed = int(np.flatnonzero(np.diff(lost.astype(np.int8)) == -1)[-1]) + 1
+        if int(np.argmax(out["contact_force"][landed:])) >= n - landed - 2:
+            raise ValueError(
+                f"after [m] must be longer than {after:g}: the wheel landed at s = {s[landed]:.3f} m "
+                f"and its landing force was still rising when the run ends at s = {s[-1]:.3f} m; "
+                f"its peak would be missed; got {after!r}.")
     j0, j1 = math.ceil((s0 - offset) / track.spacing), math.floor((s1 - offset) / track.spacing)
     sleepers = np.arange(j0, j1 + 1) * track.spacing + offset
     return RunResult(s=s, t=t, contact_force=out["contact_force"],

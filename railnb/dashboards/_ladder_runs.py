@@ -71,8 +71,8 @@ def _track(keywords):
 
 def run_part(job, part, time_step=None):
     """Run one part of ``job``: ``"dip"`` (the cosine dip) or ``"flat"`` (a perfect rail of the
-    same length, the reference). A dip whose wheel is still in the air when the run ends runs
-    on, twice as long, up to :data:`_LONGER_RUNS` times. Returns (RunResult, seconds it took)."""
+    same length, the reference). A dip whose wheel is still in the air (or landing) when the run
+    ends runs on, twice as long, up to :data:`_LONGER_RUNS` times. Returns (RunResult, seconds it took)."""
     start = time.perf_counter()
     track = _track(job.track)
     wheel = interaction.Wheel(**dict(job.wheel))
@@ -87,8 +87,8 @@ def run_part(job, part, time_step=None):
         try:
             result = interaction.run(track, wheel, job.speed, profile, after=after, time_step=time_step)
             break
-        except ValueError as exc:  # still in the air at the end: run on until it has landed
-            if "has not landed" not in str(exc):
+        except ValueError as exc:  # in the air, or landing, at the end: run on past the landing
+            if "when the run ends" not in str(exc):
                 raise
             after *= 2.0
     else:
@@ -96,8 +96,9 @@ def run_part(job, part, time_step=None):
     return result, time.perf_counter() - start
 
 
-#: How often a dip's run is made twice as long when the wheel has not landed by its end (the
-#: dashboard's window stays λ + ``after``; the landing force is the whole run's).
+#: How often a dip's run is made twice as long when its wheel has not landed, or its landing
+#: force not peaked, by its end (the dashboard's window stays λ + ``after``; the landing force
+#: is the whole run's).
 _LONGER_RUNS = 3
 
 
