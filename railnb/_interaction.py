@@ -86,14 +86,7 @@ def element_matrices(EI, m, h, shear_stiffness=None, rotary_inertia=0.0):
     """
     phi = 0.0 if shear_stiffness is None else 12.0 * EI / (shear_stiffness * h * h)
     f = 1.0 + phi
-    k = EI / (f * h**3) * np.array(
-        [
-            [12.0, 6 * h, -12.0, 6 * h],
-            [6 * h, (4 + phi) * h * h, -6 * h, (2 - phi) * h * h],
-            [-12.0, -6 * h, 12.0, -6 * h],
-            [6 * h, (2 - phi) * h * h, -6 * h, (4 + phi) * h * h],
-        ]
-    )
+    k = element_stiffness(EI, h, shear_stiffness)
     p = phi
     m11 = 13 / 35 + 7 * p / 10 + p * p / 3
     m12 = (11 / 210 + 11 * p / 120 + p * p / 24) * h
@@ -118,6 +111,23 @@ def element_matrices(EI, m, h, shear_stiffness=None, rotary_inertia=0.0):
             [[r1, r2, -r1, r2], [r2, r3, -r2, r4], [-r1, -r2, r1, -r2], [r2, r4, -r2, r3]]
         )
     return k, mt
+
+
+def element_stiffness(EI, h, shear_stiffness=None):
+    """Stiffness of beam elements of lengths h (a number or an array), DOFs (w₁, θ₁, w₂, θ₂):
+    (4, 4), or (..., 4, 4) for an array; Euler–Bernoulli, or with ``shear_stiffness`` the
+    interdependent Timoshenko element (:func:`element_matrices`)."""
+    h = np.asarray(h, dtype=float)
+    phi = 0.0 if shear_stiffness is None else 12.0 * EI / (shear_stiffness * h * h)
+    c = EI / ((1.0 + phi) * h**3)
+    one = np.ones_like(h)
+    rows = [
+        [12.0 * one, 6 * h, -12.0 * one, 6 * h],
+        [6 * h, (4 + phi) * h * h, -6 * h, (2 - phi) * h * h],
+        [-12.0 * one, -6 * h, 12.0 * one, -6 * h],
+        [6 * h, (2 - phi) * h * h, -6 * h, (4 + phi) * h * h],
+    ]
+    return c[..., None, None] * np.stack([np.stack(r, axis=-1) for r in rows], axis=-2)
 
 
 def shape_values(xi, h, phi):
@@ -302,16 +312,11 @@ class BlochTrack:
         # the 2 × 2 stiffness would overflow): 0
         inside = (np.minimum(xi, 1.0 - xi) > 1e-9)
         a, b = np.where(inside, a, 1.0), np.where(inside, b, 1.0)
-
-        def part(length, sign):  # the element of this length: its shared node's block
-            phi = 0.0 if self.shear is None else 12.0 * self.EI / (self.shear * length**2)
-            c = self.EI / ((1.0 + phi) * length**3)
-            return 12.0 * c, sign * 6.0 * length * c, (4.0 + phi) * length**2 * c
-
-        k11a, k12a, k22a = part(a, -1.0)  # the end node of the element before the load
-        k11b, k12b, k22b = part(b, 1.0)  # the start node of the one after it
-        k11, k12, k22 = k11a + k11b, k12a + k12b, k22a + k22b
-        return np.where(inside, k22 / (k11 * k22 - k12 * k12), 0.0)
+        # the shared node: the end of the element before the load, the start of the one after
+        k = (element_stiffness(self.EI, a, self.shear)[..., 2:, 2:]
+             + element_stiffness(self.EI, b, self.shear)[..., :2, :2])
+        det = k[..., 0, 0] * k[..., 1, 1] - k[..., 0, 1] * k[..., 1, 0]
+        return np.where(inside, k[..., 1, 1] / det, 0.0)
 
 
 # ---------------------------------------------------------------------------------------

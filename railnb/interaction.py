@@ -131,26 +131,20 @@ _MIN_PER_WAVE = 8  # elements per bending wavelength at the highest resolved fre
 # contact force then converged slowly in the elements), so its elements follow from it.
 _ELEMENT_OVER_CUT = 8  # a Timoshenko rail's default element: its clamped mode ≥ 8× the cut
 _MIN_ELEMENT_OVER_CUT = 4  # refused below 4×
-
-
-def _clamped_element_frequency(EJ, m, shear, h):
-    """First mode of a rail element of length h clamped at both ends, Dunkerley's estimate from
-    its bending, 22.37/h²·√(EJ/m), and, with a shear stiffness, its shear, π/h·√(κGA/m). [rad/s]"""
-    bending = 22.373 / h**2 * math.sqrt(EJ / m)
-    if shear is None:
-        return bending
-    return 1.0 / math.sqrt(1.0 / bending**2 + m * h * h / (math.pi**2 * shear))
-
-
-def _longest_element(EJ, m, shear, omega):
-    """The longest element whose clamped mode (:func:`_clamped_element_frequency`) is ≥ omega:
-    the root of a h⁴ + b h² = 1/ω², a = m/(22.37² EJ), b = m/(π² κGA). [m]"""
-    a = m / (22.373**2 * EJ)
-    b = 0.0 if shear is None else m / (math.pi**2 * shear)
-    return math.sqrt((-b + math.sqrt(b * b + 4.0 * a / omega**2)) / (2.0 * a))
 _MIN_RING = 30.0  # ring length in characteristic lengths L of the Zimmermann beam
 _DEFAULT_RING = 60.0
 _MAX_PER_SPAN = 20000  # steps per sleeper span: below ~1 m/s the coefficient tables grow too big
+
+
+def _longest_element(track, omega):
+    """The longest rail element whose first mode clamped at both ends is ≥ ``omega`` [rad/s]:
+    by Dunkerley, 1/ω² = 1/ω_b² + 1/ω_s² with its bending ω_b = 22.37/h²·√(EJ/m_r) and its
+    shear ω_s = π/h·√(κGA/m_r), the root of a h⁴ + b h² = 1/ω², a = m_r/(22.37² EJ),
+    b = m_r/(π² κGA) (0 for Euler–Bernoulli). [m]"""
+    m, shear = track.rail_mass, track.shear_stiffness
+    a = m / (22.373**2 * track.E * track.J)
+    b = 0.0 if shear is None else m / (math.pi**2 * shear)
+    return math.sqrt((-b + math.sqrt(b * b + 4.0 * a / omega**2)) / (2.0 * a))
 
 
 def _positive(name, value, unit):
@@ -253,9 +247,7 @@ class DiscreteTrack:
         if element_size is None:
             self.elements_per_span = 4
             if self.shear_stiffness is not None:  # a Timoshenko rail: by its clamped element
-                cut = 2 * math.pi * 4 * self.pinned_pinned_frequency  # the model's cut, for f_pp
-                most = _longest_element(self.E * self.J, self.rail_mass, self.shear_stiffness,
-                                        _ELEMENT_OVER_CUT * cut)
+                most = _longest_element(self, _ELEMENT_OVER_CUT * _cut(self))  # the cut for f_pp
                 self.elements_per_span = max(4, int(math.ceil(self.spacing / most - 1e-9)))
         else:
             size = _scalar("element_size", element_size, "m", 0.0, self.spacing, low_open=True,
@@ -780,8 +772,7 @@ def _resolution(track, wheel, speed, profile, time_step):
             f"got {track.element_size!r}.")
     if track.shear_stiffness is not None:
         cut = _cut(track, wheel)
-        most = _longest_element(track.E * track.J, track.rail_mass, track.shear_stiffness,
-                                _MIN_ELEMENT_OVER_CUT * cut)
+        most = _longest_element(track, _MIN_ELEMENT_OVER_CUT * cut)
         if track.element_size > most * (1 + 1e-12):
             raise ValueError(
                 f"element_size [m] must be in (0, {most:.4g}] for this Timoshenko rail: an element "
@@ -889,16 +880,16 @@ def run(track, wheel, speed, profile, sleeper_offset=0.0, *, time_step=None, bef
     dt, per_span = _steps(track, V, _resolution(track, wheel, V, profile, time_step))
     # Steps along the shortest feature: at least _MIN_PER_FEATURE (twice that by default),
     # however fast: a span then takes at least this many steps at any speed.
-    least = track.spacing / profile.feature * _MIN_PER_FEATURE * (2 if time_step is None else 1)
-    if least > _MAX_PER_SPAN:
-        shortest = track.spacing * _MIN_PER_FEATURE * (2 if time_step is None else 1) / _MAX_PER_SPAN
+    per_feature = _MIN_PER_FEATURE * (2 if time_step is None else 1)
+    if track.spacing / profile.feature * per_feature > _MAX_PER_SPAN:
+        shortest = track.spacing * per_feature / _MAX_PER_SPAN
         raise ValueError(
             f"the profile's shortest feature [m] (a dip's wavelength, a joint's ramp, "
             f"{_MIN_PER_FEATURE} sample intervals of a sampled profile) must be "
             f"at least {shortest:.3g} for this track{' and the default time step' if time_step is None else ''}: "
-            f"the run takes {_MIN_PER_FEATURE * (2 if time_step is None else 1)} steps along it and "
-            f"at most {_MAX_PER_SPAN} a sleeper span ({track.spacing:g} m), at any speed; got "
-            f"{profile.feature:.6g} ({profile.name}). Resample the profile coarser.")
+            f"the run takes {per_feature} steps along it and at most {_MAX_PER_SPAN} a sleeper span "
+            f"({track.spacing:g} m), at any speed; got {profile.feature:.6g} ({profile.name}). "
+            f"Resample the profile coarser.")
     if per_span > _MAX_PER_SPAN:
         raise ValueError(
             f"speed [m/s] must be at least {track.spacing / (_MAX_PER_SPAN * dt):.3g} for this "
@@ -914,14 +905,14 @@ def run(track, wheel, speed, profile, sleeper_offset=0.0, *, time_step=None, bef
                            wheel=(wheel.mass, wheel._suspension()), hertz=wheel.hertz_constant,
                            load=wheel.load, linear=(contact == "linear"), cut=_cut(track, wheel),
                            steady=(start == "steady"))
-    if out["lost_contact"][-1]:
-        touching = np.flatnonzero(~out["lost_contact"])
+    lost = out["lost_contact"]
+    if lost[-1]:
+        touching = np.flatnonzero(~lost)
         lift = s[touching[-1] + 1] if touching.size else s[0]
         raise ValueError(
             f"after [m] must be longer than {after:g}: the wheel, in the air since s = {lift:.3f} m, "
             f"has not landed when the run ends at s = {s[-1]:.3f} m, and its landing (the largest "
             f"force) would be missed; got {after!r}.")
-    lost = out["lost_contact"]
     if lost.any():  # the last landing's force must have peaked before the run ends
         landed = int(np.flatnonzero(np.diff(lost.astype(np.int8)) == -1)[-1]) + 1
         if int(np.argmax(out["contact_force"][landed:])) >= n - landed - 2:
@@ -1006,9 +997,12 @@ def _steps(track, speed, dt):
     return track.spacing / (speed * per_span), per_span
 
 
-def _cut(track, wheel):
+def _cut(track, wheel=None):
     """Modes kept in time: up to 4x the higher of the pinned–pinned and contact
-    frequencies; the rest are a static residual. [rad/s]"""
-    m_e = track.rail_mass * track.spacing
-    f_h = math.sqrt(wheel.contact_stiffness * (1 / wheel.mass + 1 / m_e)) / (2 * math.pi)
+    frequencies (without a wheel: the pinned–pinned alone); the rest are a static
+    residual. [rad/s]"""
+    f_h = 0.0
+    if wheel is not None:
+        m_e = track.rail_mass * track.spacing
+        f_h = math.sqrt(wheel.contact_stiffness * (1 / wheel.mass + 1 / m_e)) / (2 * math.pi)
     return 2 * math.pi * 4 * max(track.pinned_pinned_frequency, f_h)

@@ -71,8 +71,9 @@ def _track(keywords):
 
 def run_part(job, part, time_step=None):
     """Run one part of ``job``: ``"dip"`` (the cosine dip) or ``"flat"`` (a perfect rail of the
-    same length, the reference). A dip whose wheel is still in the air (or landing) when the run
-    ends runs on, twice as long, up to :data:`_LONGER_RUNS` times. Returns (RunResult, seconds it took)."""
+    same length, the reference). A dip whose wheel is still in the air (or landing) when the
+    run ends runs on, twice as long, up to :data:`_LONGER_RUNS` times. Returns (RunResult,
+    seconds it took)."""
     start = time.perf_counter()
     track = _track(job.track)
     wheel = interaction.Wheel(**dict(job.wheel))
