@@ -96,6 +96,7 @@ __all__ = [
     "sampled_profile",
     "flat",
     "RunResult",
+    "RunTooShort",
     "run",
     "moving_load",
     "UIC60_MASS",
@@ -655,6 +656,11 @@ def flat(length=1.0):
 # ---------------------------------------------------------------------------------------
 
 
+class RunTooShort(ValueError):
+    """:func:`run` refused: the run ends with the wheel in the air, or before its last landing's
+    force has peaked, so that peak would be missed. A longer ``after`` is the remedy."""
+
+
 @dataclass(frozen=True)
 class RunResult:
     """One run of the wheel over a profile, sampled every time step.
@@ -843,7 +849,7 @@ def run(track, wheel, speed, profile, sleeper_offset=0.0, *, time_step=None, bef
     fraction of a newton: 0.6 N of 5 N at 2 m/s); far from the defect P equals Q up to
     the sleeper-passing ripple. A run that ends with the wheel in the air, or before its
     last landing's force has peaked, is refused (that peak would be missed): give it a
-    longer ``after``.
+    longer ``after`` (:class:`RunTooShort`, a ``ValueError``).
 
     Examples
     --------
@@ -909,14 +915,14 @@ def run(track, wheel, speed, profile, sleeper_offset=0.0, *, time_step=None, bef
     if lost[-1]:
         touching = np.flatnonzero(~lost)
         lift = s[touching[-1] + 1] if touching.size else s[0]
-        raise ValueError(
+        raise RunTooShort(
             f"after [m] must be longer than {after:g}: the wheel, in the air since s = {lift:.3f} m, "
             f"has not landed when the run ends at s = {s[-1]:.3f} m, and its landing (the largest "
             f"force) would be missed; got {after!r}.")
     if lost.any():  # the last landing's force must have peaked before the run ends
         landed = int(np.flatnonzero(np.diff(lost.astype(np.int8)) == -1)[-1]) + 1
         if int(np.argmax(out["contact_force"][landed:])) >= n - landed - 2:
-            raise ValueError(
+            raise RunTooShort(
                 f"after [m] must be longer than {after:g}: the wheel landed at s = {s[landed]:.3f} m "
                 f"and its landing force was still rising when the run ends at s = {s[-1]:.3f} m; "
                 f"its peak would be missed; got {after!r}.")

@@ -218,6 +218,12 @@ def _on_the_dip(one_dof, speed, wavelength, sagitta, s):
     return s, mu, n, f0
 
 
+def _dip_sagitta(sagitta):
+    """The sagitta of a ratio of the two models' increments, > 0 (without a dip both are 0). [m]"""
+    return float(check("sagitta", sagitta, "m", 0.0, 0.5, low_open=True,
+                       hint="A ratio of the two models' increments needs a dip: without one both are 0."))
+
+
 def increment_ratio(track_, wheel, speed, wavelength, sagitta, *, reference="flat", after=3.0,
                     **run_options):
     """Peak contact-force increment of the paper's model over the beam model's.
@@ -264,8 +270,7 @@ def increment_ratio(track_, wheel, speed, wavelength, sagitta, *, reference="fla
     """
     if reference not in ("flat", "static"):
         raise ValueError(f"reference must be 'flat' or 'static'; got {reference!r}.")
-    check("sagitta", sagitta, "m", 0.0, 0.5, low_open=True,
-          hint="A ratio of the two models' increments needs a dip: without one both are 0.")
+    _dip_sagitta(sagitta)
     res = interaction.run(track_, wheel, speed, interaction.cosine_dip(wavelength, sagitta),
                           after=after, **run_options)
     window = (res.s >= 0) & (res.s <= wavelength + after)
@@ -341,8 +346,7 @@ def increment_map(track_, wheel, speeds, wavelengths, sagitta, *, client=None, m
     L = check("wavelengths", wavelengths, "m", 0.0, low_open=True)
     if V.ndim != 1 or L.ndim != 1:
         raise ValueError(f"speeds [m/s] and wavelengths [m] must be 1-D; got shapes {V.shape}, {L.shape}.")
-    a = float(check("sagitta", sagitta, "m", 0.0, 0.5, low_open=True,
-                    hint="A ratio of the two models' increments needs a dip: without one both are 0."))
+    a = _dip_sagitta(sagitta)
     tasks = [(track_, wheel, float(v), float(lam), a, run_options) for v in V for lam in L]
     total = len(tasks)
     out = np.empty(total)

@@ -535,16 +535,17 @@ def test_moving_load_deflects_the_discrete_track_most_below_the_speed_limit_of_r
 def test_refuses_a_run_that_ends_with_the_wheel_in_the_air(case_track, wheel):
     """A 50 mrad joint at 300 km/h: the wheel is still flying when the run ends, 3 m after the
     joint; its landing, the largest force, would be missed, so the run is refused."""
-    with pytest.raises(ValueError, match=r"after \[m\] must be longer than 3: the wheel, in the air "
+    with pytest.raises(interaction.RunTooShort, match=r"after \[m\] must be longer than 3: the wheel, in the air "
                                          r"since s = .* has not landed when the run ends"):
         interaction.run(case_track, wheel, V300, interaction.dipped_joint(0.05))
+    assert issubclass(interaction.RunTooShort, ValueError)  # a refusal like the others
     # 400 km/h over a 2 m, 10 mm dip: the wheel lands 10 mm before the run's end, its force
     # still rising (149.6 kN there; 388.6 kN at its peak, 1 m on)
     from railnb.dashboards.model_ladder import map_track_and_wheel
 
     track_, wheel_ = map_track_and_wheel()
     deep = interaction.cosine_dip(2.0, 10e-3)
-    with pytest.raises(ValueError, match=r"after \[m\] must be longer than 3: the wheel landed at "
+    with pytest.raises(interaction.RunTooShort, match=r"after \[m\] must be longer than 3: the wheel landed at "
                                          r"s = 4\.99\d m and its landing force was still rising"):
         interaction.run(track_, wheel_, 400 / 3.6, deep)
     longer = interaction.run(track_, wheel_, 400 / 3.6, deep, after=4.0)

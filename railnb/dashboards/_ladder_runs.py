@@ -84,16 +84,14 @@ def run_part(job, part, time_step=None):
     else:
         raise ValueError(f"part must be 'dip' or 'flat'; got {part!r}")
     after = job.after
-    for _ in range(_LONGER_RUNS):
+    for longer in range(_LONGER_RUNS + 1):
         try:
             result = interaction.run(track, wheel, job.speed, profile, after=after, time_step=time_step)
             break
-        except ValueError as exc:  # in the air, or landing, at the end: run on past the landing
-            if "when the run ends" not in str(exc):
+        except interaction.RunTooShort:  # in the air, or landing, at the end: run on past it
+            if longer == _LONGER_RUNS:
                 raise
             after *= 2.0
-    else:
-        result = interaction.run(track, wheel, job.speed, profile, after=after, time_step=time_step)
     return result, time.perf_counter() - start
 
 
