@@ -43,6 +43,7 @@ grid intervals refines it (48 steps: the bracket shrinks by 1e-10).
 from __future__ import annotations
 
 from functools import lru_cache
+from typing import NamedTuple
 
 import numpy as np
 
@@ -212,3 +213,129 @@ def _golden(f, lo, hi, iterations=48):
         f_new = f(np.where(left, c, d))
         fc, fd = np.where(left, f_new, fd), np.where(left, fc, f_new)
     return (a + b) / 2.0
+
+
+# -- readings of the filter's definition --------------------------------------------------------
+#
+# A band's definition ("D1: 3 m < λ ≤ 25 m") does not say how sharp its edges are, what the
+# response is at the edge wavelengths, nor whether the filter runs once along the line
+# (causal) or forward and backward (zero phase). A Reading is one answer to those three
+# questions; the closed form above is the zero-phase one with the edges at −6 dB (each
+# Butterworth at its cut-off, squared by the second pass).
+
+
+class Reading(NamedTuple):
+    """One reading of a band-pass's definition: a Butterworth high-pass at the band's long edge
+    in cascade with a Butterworth low-pass at its short edge."""
+
+    #: Butterworth order of each edge, 1–8. [-]
+    order: int = 4
+    #: The filter's response at the band's edge wavelengths: "-6 dB" or "-3 dB". [-]
+    edge: str = "-6 dB"
+    #: "zero": applied forward and backward (zero phase, the response squared); "causal":
+    #: once along the line, as a recording car filters while it runs. [-]
+    phase: str = "zero"
+
+    @property
+    def label(self) -> str:
+        """The reading in words."""
+        how = "zero-phase (forward and backward)" if self.phase == "zero" else "causal (one pass)"
+        return f"{how} Butterworth, order {self.order} per edge, {self.edge.replace('-', '−')} at the band's edges"
+
+
+EDGES = ("-6 dB", "-3 dB")
+PHASES = ("zero", "causal")
+
+
+def check_reading(reading) -> Reading:
+    """``reading`` as a :class:`Reading`, or a ValueError that says what is accepted."""
+    if not isinstance(reading, Reading):
+        raise ValueError(f"reading must be a railnb._bandpass.Reading(order, edge, phase); got {reading!r}")
+    order = reading.order
+    if isinstance(order, (bool, np.bool_)) or not isinstance(order, (int, np.integer)) or not 1 <= order <= 8:
+        raise ValueError(f"reading.order [-] must be an integer in [1, 8]; got {order!r}")
+    if reading.edge not in EDGES:
+        raise ValueError(f"reading.edge must be one of {EDGES}; got {reading.edge!r}")
+    if reading.phase not in PHASES:
+        raise ValueError(f"reading.phase must be one of {PHASES}; got {reading.phase!r}")
+    return Reading(int(order), reading.edge, reading.phase)
+
+
+def cutoffs(short: float, long: float, reading: Reading):
+    """The cut-off wavelengths (shortest, longest) [m] of the two Butterworths that put the band's
+    edges ``short`` and ``long`` at the reading's level.
+
+    One Butterworth of order N is at |B| = 1/√2 (−3 dB) at its cut-off, and
+    |B|² = 1/(1 + x^{2N}) with x the frequency over the cut-off's (its inverse for the
+    high-pass). Applied twice (zero phase) the response is |B|², −6 dB at the cut-off.
+    For the edge at −3 dB the zero-phase cut-offs move outwards by x^{2N} = √2 − 1; for the
+    edge at −6 dB a causal (one-pass) filter's cut-offs move inwards by x^{2N} = 3.
+    """
+    n = 2 * reading.order
+    if reading.phase == "zero":
+        x = 1.0 if reading.edge == "-6 dB" else (np.sqrt(2.0) - 1.0) ** (1.0 / n)
+    else:
+        x = 1.0 if reading.edge == "-3 dB" else 3.0 ** (1.0 / n)
+    # the low-pass at the short edge: cut-off frequency ν_b/x, its wavelength short·x; the
+    # high-pass at the long edge: cut-off frequency ν_a·x, wavelength long/x
+    return short * x, long / x
+
+
+def sampled(values, step: float, short: float, long: float, reading: Reading, pad=None):
+    """A sampled signal through the band-pass as ``reading`` reads it. [same unit as values]
+
+    ``values`` are evenly spaced by ``step`` [m] along the line, without gaps. The ends are
+    extended by their mirror image over ``pad`` metres (default three times the band's longest
+    wavelength, over which the filter's memory fades) so that a record's first and last
+    samples are filtered as the middle is; near an end (within ``pad``) the result still
+    depends on that choice, and a caller that needs it exact must keep the filter's context
+    there (a longer record). The digital filters are scipy's Butterworths (bilinear,
+    prewarped), the discrete twins of the continuous filter of :func:`response`: for a
+    step of 1/100 of the short edge they agree to 1e-4 of the peak (tested).
+    """
+    from scipy import signal
+
+    x = np.asarray(values, dtype=float)
+    if x.ndim != 1:
+        raise ValueError(f"values must be 1-D; got shape {x.shape}")
+    short_c, long_c = cutoffs(short, long, reading)
+    fs = 1.0 / step
+    if fs <= 2.0 / short_c:
+        raise ValueError(f"step [m] must be below {short_c / 2:.6g} (half the low-pass cut-off wavelength "
+                         f"{short_c:.6g} m, the Nyquist limit) for this band; got {step!r}")
+    sos = np.vstack([signal.butter(reading.order, 1.0 / long_c, "highpass", fs=fs, output="sos"),
+                     signal.butter(reading.order, 1.0 / short_c, "lowpass", fs=fs, output="sos")])
+    width = int(np.ceil((3.0 * long if pad is None else float(pad)) / step))
+    width = min(width, x.size - 1)
+    extended = np.pad(x, width, mode="reflect") if width > 0 else x
+    if reading.phase == "zero":
+        y = signal.sosfiltfilt(sos, extended, padtype=None)
+    else:
+        zi = signal.sosfilt_zi(sos) * extended[0]
+        y, _ = signal.sosfilt(sos, extended, zi=zi)
+    return y[width:width + x.size] if width > 0 else y
+
+
+def sampled_peak(wavelength: float, short: float, long: float, reading: Reading, points=100):
+    """Largest |η_f|/α of a cosine dip of unit sagitta through ``reading``'s filter. [-]
+
+    The dip is sampled with ``points`` samples over the shorter of its wavelength and the short
+    edge, in a zero record: for a zero-phase reading six long-edge wavelengths on either side,
+    for a causal one from just before the dip (a causal filter at rest stays at rest on zeros)
+    to six long-edge wavelengths after it — the filters' memory has faded by then (the slowest
+    pole of order 8 to 6e-4). The peak is refined by the parabola through its three samples.
+    """
+    lam = float(wavelength)
+    step = min(lam, short) / points
+    tail = 6.0 * long
+    head = tail if reading.phase == "zero" else 2.0 * step
+    s = np.arange(-head, lam + tail + step / 2, step)
+    eta = np.where((s >= 0.0) & (s <= lam), 0.5 * (1.0 - np.cos(2.0 * np.pi * s / lam)), 0.0)
+    y = np.abs(sampled(eta, step, short, long, reading, pad=0.0))
+    i = int(np.argmax(y))
+    if 0 < i < y.size - 1:
+        a, b, c = y[i - 1], y[i], y[i + 1]
+        denominator = a - 2.0 * b + c
+        if denominator < 0.0:
+            return float(b - 0.125 * (a - c) ** 2 / denominator)
+    return float(y[i])

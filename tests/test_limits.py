@@ -617,3 +617,54 @@ def test_status_labels():
     assert "not a standard" in limits.status_label("model")
     with pytest.raises(ValueError, match=r"status must be one of \('verified', 'secondary', 'model'\); got 'x'"):
         limits.status_label("x")
+
+
+# -- readings of the band-pass's definition (railnb._bandpass.Reading) --------------------------
+
+
+@pytest.mark.parametrize("wavelength", [1.0, 3.0, 10.0, 24.0, 40.0])
+def test_sampled_zero_phase_reading_equals_the_closed_form(wavelength):
+    # the −6 dB zero-phase reading is the closed form's filter: the sampled dip through scipy's
+    # digital twin gives the same peak
+    reading = _bandpass.Reading(4, "-6 dB", "zero")
+    closed = float(limits.band_mean_to_peak(wavelength, 1.0, "D1"))
+    assert _bandpass.sampled_peak(wavelength, 3.0, 25.0, reading) == pytest.approx(closed, rel=2e-4)
+
+
+@pytest.mark.parametrize("edge", _bandpass.EDGES)
+@pytest.mark.parametrize("phase", _bandpass.PHASES)
+@pytest.mark.parametrize("order", [2, 5, 8])
+def test_a_reading_puts_the_band_edges_at_its_level(order, edge, phase):
+    # the filter's magnitude at the edge wavelengths: 1/2 (−6 dB) or 1/√2 (−3 dB), read off
+    # the digital filters themselves at a fine step
+    reading = _bandpass.Reading(order, edge, phase)
+    short_c, long_c = _bandpass.cutoffs(3.0, 25.0, reading)
+    dx = 0.01
+    sos = np.vstack([signal.butter(order, 1 / long_c, "highpass", fs=1 / dx, output="sos"),
+                     signal.butter(order, 1 / short_c, "lowpass", fs=1 / dx, output="sos")])
+    _, h = signal.sosfreqz(sos, worN=[1 / 25.0, 1 / 3.0], fs=1 / dx)
+    level = np.abs(h) ** (2 if phase == "zero" else 1)
+    target = 0.5 if edge == "-6 dB" else 2 ** -0.5
+    # each edge also feels the other edge's filter a little (3 m against 25 m: below 1e-3 at order 2)
+    assert level == pytest.approx([target, target], rel=3e-3)
+
+
+def test_sampled_peak_converges_in_its_sampling():
+    for reading in (_bandpass.Reading(2, "-3 dB", "causal"), _bandpass.Reading(8, "-6 dB", "causal"),
+                    _bandpass.Reading(5, "-3 dB", "zero")):
+        for wavelength in (1.0, 7.0, 20.0, 60.0):
+            fine = _bandpass.sampled_peak(wavelength, 3.0, 25.0, reading, points=1000)
+            assert _bandpass.sampled_peak(wavelength, 3.0, 25.0, reading) == pytest.approx(fine, rel=2e-4)
+
+
+def test_a_reading_is_checked():
+    with pytest.raises(ValueError, match="reading.order"):
+        _bandpass.check_reading(_bandpass.Reading(9, "-6 dB", "zero"))
+    with pytest.raises(ValueError, match="reading.edge"):
+        _bandpass.check_reading(_bandpass.Reading(4, "-4 dB", "zero"))
+    with pytest.raises(ValueError, match="reading.phase"):
+        _bandpass.check_reading(_bandpass.Reading(4, "-6 dB", "backward"))
+    with pytest.raises(ValueError, match="Reading"):
+        _bandpass.check_reading((4, "-6 dB", "zero", 1))
+    with pytest.raises(ValueError, match=r"step \[m\] must be below"):
+        _bandpass.sampled(np.zeros(10), 2.0, 3.0, 25.0, _bandpass.Reading())
