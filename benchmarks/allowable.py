@@ -5,12 +5,12 @@
 
 The chart of notebook 10 draws the allowable sagitta against wavelength for seven speeds
 (:data:`railnb.dashboards.acceptability.CHART_SPEEDS_KMH` and the line speed). The obvious
-code calls :func:`railnb.limits.allowable_sagitta` per speed on a wavelength grid (1–70 m,
+code calls :func:`railnb.assessment.allowable_sagitta` per speed on a wavelength grid (1–70 m,
 ratio 1.05 between neighbours: 87 points, 609 spectra); railnb's
-:func:`railnb.limits.allowable_sagitta_curves` computes one spectrum on a grid of frequency
+:func:`railnb.assessment.allowable_sagitta_curves` computes one spectrum on a grid of frequency
 ratios that serves every speed (145 values of n for 20–300 km/h), and keeps it, so that a
 line-speed move computes nothing new (the third row). Medians of interleaved runs, ratios
-side by side, undamped and damped; the verdict of one point (:func:`railnb.limits.assess`)
+side by side, undamped and damped; the verdict of one point (:func:`railnb.assessment.assess`)
 for a new wavelength and for a new sagitta. Printed as a Markdown table.
 """
 
@@ -23,7 +23,7 @@ os.environ.setdefault("MPLBACKEND", "Agg")
 
 import numpy as np  # noqa: E402
 
-from railnb import limits, presets, units  # noqa: E402
+from railnb import assessment, limits, presets, units  # noqa: E402
 from railnb.dashboards.acceptability import CHART_SPEEDS_KMH, CHART_WAVELENGTH, SPEED_RANGE_KMH  # noqa: E402
 
 from .timing import interleaved, stats  # noqa: E402
@@ -40,16 +40,16 @@ def per_speed(case, zeta):
     """The obvious code: allowable_sagitta on a wavelength grid, one call per speed."""
     speeds, force_limits = chart_inputs(case)
     lam = np.geomspace(*CHART_WAVELENGTH, 87)
-    return [limits.allowable_sagitta(lam, v, case.Q, case.h_track, case.m_nsm, case.m_track, q, 0.0, zeta)
+    return [assessment.allowable_sagitta(lam, v, case.Q, case.h_track, case.m_nsm, case.m_track, q, 0.0, zeta)
             for v, q in zip(speeds, force_limits)]
 
 
 def shared(case, zeta, cached=False):
     """railnb's chart: one spectrum (computed anew unless ``cached``)."""
     if not cached:
-        limits._grid_increments.cache_clear()
+        assessment._grid_increments.cache_clear()
     speeds, force_limits = chart_inputs(case)
-    return limits.allowable_sagitta_curves(speeds, case.Q, case.h_track, case.m_nsm, case.m_track, force_limits,
+    return assessment.allowable_sagitta_curves(speeds, case.Q, case.h_track, case.m_nsm, case.m_track, force_limits,
                                            0.0, zeta, speed_range=tuple(units.kmh_to_ms(np.array(SPEED_RANGE_KMH))))
 
 
@@ -75,8 +75,8 @@ def main(argv=None):
     sag = iter(1e-3 * (5.0 + 0.01 * np.arange(1000)))
     V = units.kmh_to_ms(LINE_SPEED_KMH)
     times = interleaved({
-        "new wavelength": lambda: limits.assess(next(lam), 0.005, V, case, track_class=9),
-        "new sagitta": lambda: limits.assess(10.0, next(sag), V, case, track_class=9),
+        "new wavelength": lambda: assessment.assess(next(lam), 0.005, V, case, track_class=9),
+        "new sagitta": lambda: assessment.assess(10.0, next(sag), V, case, track_class=9),
     }, reps * 3)
     for name in ("new wavelength", "new sagitta"):
         s = stats(times[name])

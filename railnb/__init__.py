@@ -24,8 +24,9 @@ Beyond the paper:
 * :mod:`railnb.design` — the defect resonance speed, worst wavelength, total load (both forces), lift-off.
 * :mod:`railnb.limits` — limits of the standards as one table (FRA 49 CFR 213.63/.331,
   EN 13848-5, EN 14363, Bane NOR), each with its source and status, and the dip in
-  their quantities: chord mid-ordinates, D1/D2 mean-to-peak values, allowable sagittas;
-  the allowable sagitta of a wheel-force limit and ``assess``, the verdict on one defect.
+  their quantities: chord mid-ordinates, D1/D2 mean-to-peak values, allowable sagittas.
+* :mod:`railnb.assessment` — the allowable sagitta of a wheel-force limit and ``assess``,
+  the verdict on one defect: every criterion, with the wheel and the model it was judged on.
 * :mod:`railnb.report` — the calculation note of a verdict, one printable HTML page.
 * :mod:`railnb.irregularity` — random rail surfaces and the statistics of both forces over a wavelength band.
 * :mod:`railnb.methods` — Eisenmann's factor and Jenkins' P1/P2, for comparison.
@@ -42,6 +43,7 @@ Submodules are imported on first use; the dashboards of the notebooks are in
 """
 
 __all__ = [
+    "assessment",
     "defect",
     "design",
     "dynamics",

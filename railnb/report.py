@@ -1,7 +1,7 @@
 """A calculation note: one printable HTML page for the verdict on one defect.
 
-:func:`calculation_note` turns an :class:`railnb.limits.Assessment` (what
-:func:`railnb.limits.assess` returns) into a self-contained HTML page: the inputs with
+:func:`calculation_note` turns an :class:`railnb.assessment.Assessment` (what
+:func:`railnb.assessment.assess` returns) into a self-contained HTML page: the inputs with
 their sources, the equations used, every criterion's value, limit, margin and verdict
 with the status and source of its limit, the notes, optionally the chart, and the
 versions of railnb, numpy and scipy that computed it. No script, no external file: it
@@ -24,6 +24,7 @@ import numpy as np
 import scipy
 
 from . import __version__, limits, units
+from .assessment import ALLOWABLE, Assessment
 
 __all__ = ["verdict_table_html", "calculation_note", "EQUATIONS"]
 
@@ -42,7 +43,7 @@ EQUATIONS = (
      "EN 14363 / UIC 518 (secondary; railnb.limits.wheel_force_limit)"),
     ("lift-off criterion", "Q + Q_I + P_min ≥ 0", "railnb's model: the wheel keeps contact"),
     ("allowable sagitta", "α_allow = min(α_F, α_lift),  α_F = (Q_max,lim − Q − Q_I)/(m_NSM ω_n² max P/F₀),  "
-     "α_lift = (Q + Q_I)/(m_NSM ω_n² |min P/F₀|)", "railnb.limits.allowable_sagitta"),
+     "α_lift = (Q + Q_I)/(m_NSM ω_n² |min P/F₀|)", "railnb.assessment.allowable_sagitta"),
     ("longitudinal level in band D1", "D1 = max_x |η_f(x)|,  η_f the dip through a zero-phase Butterworth "
      "band-pass 3–25 m (order 4 per edge)", "EN 13848-1/-5 (secondary; railnb.limits.band_mean_to_peak)"),
     ("chord mid-ordinate", "max_x |m| = α (λ ≤ L_c),  (α/2)(1 − cos πL_c/λ) (λ > L_c)",
@@ -112,8 +113,8 @@ def verdict_table_html(assessment, compact=False) -> str:
 
     Parameters
     ----------
-    assessment : railnb.limits.Assessment
-        What :func:`railnb.limits.assess` returned.
+    assessment : railnb.assessment.Assessment
+        What :func:`railnb.assessment.assess` returned.
     compact : bool, optional
         For a dashboard's live read-out: the table's cells short and never wrapped (number,
         criterion, value, limit, margin, verdict, status), and under it one numbered line per
@@ -130,7 +131,8 @@ def verdict_table_html(assessment, compact=False) -> str:
     Examples
     --------
     >>> from railnb import limits
-    >>> page = verdict_table_html(limits.assess(10.0, 0.010, 300 / 3.6))
+    >>> from railnb.assessment import assess
+    >>> page = verdict_table_html(assess(10.0, 0.010, 300 / 3.6))
     >>> page.count("<tr>"), "check against the standard" in page
     (5, True)
     """
@@ -187,8 +189,8 @@ def calculation_note(assessment, path=None, *, figure=None, title="Is this defec
 
     Parameters
     ----------
-    assessment : railnb.limits.Assessment
-        What :func:`railnb.limits.assess` returned.
+    assessment : railnb.assessment.Assessment
+        What :func:`railnb.assessment.assess` returned.
     path : str or path-like, optional
         Also write the page there (UTF-8; parent folders are created). [-]
     figure : matplotlib.figure.Figure, optional
@@ -204,12 +206,13 @@ def calculation_note(assessment, path=None, *, figure=None, title="Is this defec
     Examples
     --------
     >>> from railnb import limits
-    >>> page = calculation_note(limits.assess(10.0, 0.010, 300 / 3.6, track_class=9))
+    >>> from railnb.assessment import assess
+    >>> page = calculation_note(assess(10.0, 0.010, 300 / 3.6, track_class=9))
     >>> "railnb 0.1.0" in page, "49 CFR 213.331" in page, "secondary: check against the standard" in page
     (True, True, True)
     """
-    if not isinstance(assessment, limits.Assessment):
-        raise ValueError("assessment must be what railnb.limits.assess returns (an Assessment); "
+    if not isinstance(assessment, Assessment):
+        raise ValueError("assessment must be what railnb.assessment.assess returns (an Assessment); "
                          f"got {type(assessment).__name__}")
     esc = html.escape
     verdict = ("<span class='verdict pass'>acceptable: every criterion passes</span>" if assessment.acceptable
@@ -228,7 +231,7 @@ def calculation_note(assessment, path=None, *, figure=None, title="Is this defec
     notes = "".join(f"<li>{esc(note)}</li>" for note in assessment.notes)
     allowed = assessment.allowable
     # The headline's value carries the status of its criterion (it rests on EN 14363's limit: secondary).
-    governing = next(c.status for c in assessment.criteria if c.name == limits.ALLOWABLE)
+    governing = next(c.status for c in assessment.criteria if c.name == ALLOWABLE)
     picture = (f"<h2>Chart</h2><img alt='allowable sagitta against wavelength' "
                f"src='data:image/png;base64,{_figure_png(figure)}'>" if figure is not None else "")
     now = _dt.datetime.now().astimezone().strftime("%Y-%m-%d %H:%M %Z")

@@ -217,6 +217,6 @@ def test_allowable_chart_benchmark_runs_and_compares_the_same_curves(capsys):
     speeds, force_limits = allowable.chart_inputs(case)
     for j, (v, q) in enumerate(zip(speeds, force_limits)):  # the obvious code at the chart's wavelengths
         ok = np.isfinite(curves.sagitta[j])
-        one = allowable.limits.allowable_sagitta(curves.wavelength[j, ok], v, case.Q, case.h_track, case.m_nsm,
+        one = allowable.assessment.allowable_sagitta(curves.wavelength[j, ok], v, case.Q, case.h_track, case.m_nsm,
                                                  case.m_track, q)
         np.testing.assert_allclose(curves.sagitta[j, ok], one.sagitta, rtol=1e-9)

@@ -6,7 +6,7 @@ import matplotlib.pyplot as plt
 import numpy as np
 import pytest
 
-from railnb import design, export, limits, loads, presets, units
+from railnb import assessment, design, export, limits, loads, presets, units
 from railnb.dashboards.acceptability import (
     CHART_SPEEDS_KMH,
     CHART_WAVELENGTH,
@@ -57,7 +57,7 @@ def test_chart_lines_are_the_allowable_sagitta_and_the_geometry_limits(dash, val
         lam, alpha_mm = (np.asarray(a) for a in line.get_data())
         assert lam.size > 50 and lam.min() < CHART_WAVELENGTH[0] * 1.05 and lam.max() > CHART_WAVELENGTH[1] / 1.05
         V = kmh * KMH
-        exact = limits.allowable_sagitta(lam, V, case.Q, case.h_track, case.m_nsm, case.m_track,
+        exact = assessment.allowable_sagitta(lam, V, case.Q, case.h_track, case.m_nsm, case.m_track,
                                          limits.wheel_force_limit(V, case.Q), semi, v["damping_ratio"])
         np.testing.assert_allclose(alpha_mm, exact.sagitta * 1e3, rtol=1e-9)
     lam, lift_mm = (np.asarray(a) for a in dash.lift_line.get_data())
@@ -90,7 +90,7 @@ def test_verdict_table_is_assess_and_follows_the_sliders(dash, values):
     case = the_case(v)
     curve = None if not v["cant_deficiency"] else {**design.ILLUSTRATIVE_CURVE,
                                                    "cant_deficiency": v["cant_deficiency"] * 1e-3}
-    a = limits.assess(v["wavelength"], v["sagitta"] * 1e-3, v["speed"] * KMH, case,
+    a = assessment.assess(v["wavelength"], v["sagitta"] * 1e-3, v["speed"] * KMH, case,
                       track_class=None if v["track_class"] == "none" else int(v["track_class"].split()[1]),
                       insulated_joint=v["insulated_joint"] == JOINT_CHOICES[1], curve=curve,
                       damping_ratio=v["damping_ratio"])
@@ -110,9 +110,9 @@ def test_a_slider_move_turns_a_verdict(dash):
     allowed = dash.assessment.allowable.sagitta * 1e3
     dash.set(sagitta=round(0.9 * allowed, 1))
     assert "acceptable: every criterion passes" in dash.verdicts.value or not dash.assessment.acceptable
-    passes = dash.assessment.criterion(limits.ALLOWABLE).passes
+    passes = dash.assessment.criterion(assessment.ALLOWABLE).passes
     dash.set(sagitta=round(1.1 * allowed, 1))
-    assert passes and not dash.assessment.criterion(limits.ALLOWABLE).passes
+    assert passes and not dash.assessment.criterion(assessment.ALLOWABLE).passes
     assert "not acceptable: fails" in dash.verdicts.value
     restore(dash)
 
@@ -148,11 +148,11 @@ def test_every_control_changes_the_chart_or_the_verdict(dash):
 
 def test_a_defect_move_reads_the_chart_it_has(dash):
     lines = [line.get_ydata() for line in dash.speed_lines]
-    before = limits._grid_increments.cache_info()
+    before = assessment._grid_increments.cache_info()
     dash.set(wavelength=20.0, sagitta=5.0)
     assert [line.get_ydata() for line in dash.speed_lines] == lines  # the very same arrays
     dash.set(speed=250.0)  # another line speed: the same spectrum, read again
-    after = limits._grid_increments.cache_info()
+    after = assessment._grid_increments.cache_info()
     assert after.misses == before.misses
     restore(dash)
 

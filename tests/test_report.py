@@ -8,11 +8,12 @@ import numpy as np
 import pytest
 
 from railnb import __version__, design, limits, presets, report
+from railnb.assessment import ALLOWABLE, Assessment, Input, assess
 
 
 @pytest.fixture(scope="module")
 def assessment():
-    return limits.assess(2.0, 0.002, 250 / 3.6, presets.build_case(vehicle="electric locomotive"), track_class=8,
+    return assess(2.0, 0.002, 250 / 3.6, presets.build_case(vehicle="electric locomotive"), track_class=8,
                          insulated_joint=True, curve=design.ILLUSTRATIVE_CURVE, damping_ratio=0.05)
 
 
@@ -56,29 +57,28 @@ def test_the_headline_allowable_sagitta_carries_its_status_label(assessment):
     """The headline's value rests on EN 14363's limit (secondary): its label stands beside it."""
     page = report.calculation_note(assessment)
     headline = re.search(r"<p>Allowable sagitta at this wavelength and speed:(.*?)</p>", page, flags=re.S).group(1)
-    (criterion,) = [c for c in assessment.criteria if c.name == limits.ALLOWABLE]
+    (criterion,) = [c for c in assessment.criteria if c.name == ALLOWABLE]
     assert criterion.status == "secondary"
     assert html.escape(assessment.allowable.governed_by) in headline
     assert html.escape(limits.status_label(criterion.status)) in headline
 
 
 def test_calculation_note_refuses_what_is_not_an_assessment():
-    with pytest.raises(ValueError, match=r"assessment must be what railnb.limits.assess returns.*got dict"):
+    with pytest.raises(ValueError, match=r"assessment must be what railnb.assessment.assess returns.*got dict"):
         report.calculation_note({"criteria": ()})
 
 
 def test_text_from_outside_is_escaped():
-    a = limits.assess(10.0, 0.001, 100 / 3.6)
-    tricky = limits.Assessment(a.criteria, a.allowable, (*a.inputs, limits.Input("<b>x</b>", "", "<i>", "", "&")),
+    a = assess(10.0, 0.001, 100 / 3.6)
+    tricky = Assessment(a.criteria, a.allowable, (*a.inputs, Input("<b>x</b>", "", "<i>", "", "&")),
                                ("<script>alert(1)</script>",))
     page = report.calculation_note(tricky)
     assert "<script>" not in page and "&lt;script&gt;" in page and "&lt;b&gt;x&lt;/b&gt;" in page
 
 
 def test_compact_table_never_wraps_its_cells_and_keeps_every_label():
-    from railnb import limits
 
-    assessment = limits.assess(10.0, 0.010, 300 / 3.6)
+    assessment = assess(10.0, 0.010, 300 / 3.6)
     rows = assessment.table()
     page = report.verdict_table_html(assessment, compact=True)
     cells = re.findall(r"<t[dh] style='([^']*)'", page)

@@ -1,12 +1,12 @@
 """Is this defect acceptable? The verdict of every criterion live, and the allowable-defect chart.
 
 One axes, log–log, built once: the allowable sagitta against wavelength
-(:func:`railnb.limits.allowable_sagitta_curves`) for the speeds of :data:`CHART_SPEEDS_KMH`
+(:func:`railnb.assessment.allowable_sagitta_curves`) for the speeds of :data:`CHART_SPEEDS_KMH`
 (thin) and the line speed (thick), the lift-off sagitta at the line speed (dotted), the
 geometry limits converted to the same sagitta axis — EN 13848-5 D1 at the line speed, the
 chosen FRA class, Bane NOR's joint dip at an insulated joint — and the chosen defect (a
 ring, green if it passes every criterion, red if not). Beside it, the verdict table of
-:func:`railnb.limits.assess` (value, limit, margin, verdict, status, source of each
+:func:`railnb.assessment.assess` (value, limit, margin, verdict, status, source of each
 criterion) and a read-out; both follow every control.
 
 The track and vehicle are chosen from the presets (:func:`railnb.presets.build_case`,
@@ -29,7 +29,7 @@ import ipywidgets as widgets
 import matplotlib
 import numpy as np
 
-from .. import design, limits, loads, presets, report, units
+from .. import assessment, design, limits, loads, presets, report, units
 from ._base import Dashboard, choice, slider
 from ._controls import fmt
 from ._frontend import Download
@@ -166,7 +166,7 @@ class AcceptabilityDashboard(Dashboard):
         case = case or self.case()
         v = self.values()
         speeds = units.kmh_to_ms(np.array([*CHART_SPEEDS_KMH, v["speed"]]))
-        return limits.allowable_sagitta_curves(
+        return assessment.allowable_sagitta_curves(
             speeds, case.Q, case.h_track, case.m_nsm, case.m_track, limits.wheel_force_limit(speeds, case.Q),
             self.semi_static_load(case), v["damping_ratio"], "contact", CHART_WAVELENGTH,
             tuple(units.kmh_to_ms(np.array(SPEED_RANGE_KMH))))
@@ -185,10 +185,10 @@ class AcceptabilityDashboard(Dashboard):
         }
 
     def assess(self, case=None):
-        """The verdict on the chosen defect: :func:`railnb.limits.assess`."""
+        """The verdict on the chosen defect: :func:`railnb.assessment.assess`."""
         case = case or self.case()
         v = self.values()
-        return limits.assess(v["wavelength"], units.mm_to_m(v["sagitta"]), units.kmh_to_ms(v["speed"]), case,
+        return assessment.assess(v["wavelength"], units.mm_to_m(v["sagitta"]), units.kmh_to_ms(v["speed"]), case,
                              track_class=self.track_class(), insulated_joint=self.insulated_joint(),
                              curve=self.curve(), damping_ratio=v["damping_ratio"])
 
@@ -207,7 +207,7 @@ class AcceptabilityDashboard(Dashboard):
         self.marker.set_markeredgecolor(colour)
         self.verdicts.value = self._verdict_html(a)
         allowed = a.allowable
-        if a.criterion(limits.LIFT_OFF).passes:
+        if a.criterion(assessment.LIFT_OFF).passes:
             self.warn("")
         else:
             self.warn(f"The wheel lifts off the rail from a sagitta of {units.m_to_mm(allowed.lift_off):.3g} mm on "
@@ -221,7 +221,7 @@ class AcceptabilityDashboard(Dashboard):
             ("T_n; n = λ/(V T_n)", f"{a.value('natural period') * 1e3:.4g} ms; {a.value('frequency ratio'):.4g}"),
             ("semi-static load Q_I", fmt(units.n_to_kn(a.value("semi-static load")), "kN")),
             ("allowable sagitta here", fmt(units.m_to_mm(allowed.sagitta), "mm")
-             + f" ({allowed.governed_by}; {limits.status_label(a.criterion(limits.ALLOWABLE).status)})"),
+             + f" ({allowed.governed_by}; {limits.status_label(a.criterion(assessment.ALLOWABLE).status)})"),
             ("wheel lifts off from", fmt(units.m_to_mm(allowed.lift_off), "mm")),
         ])
 
