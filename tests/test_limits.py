@@ -30,7 +30,8 @@ def test_every_row_has_value_unit_status_and_source():
     assert len(LIMITS) == len(set(LIMITS))
     for row in LIMITS:
         assert row.status in limits.STATUSES
-        assert row.unit in ("m", "N") and np.isfinite(row.value) and row.value > 0
+        assert row.unit in ("m", "N", "m/s") and np.isfinite(row.value) and row.value > 0
+        assert row.level and row.label.startswith(limits.status_label(row.status))
         assert row.source and row.read_in and row.printed and row.applies_to or row.speed_band is None
 
 
@@ -40,11 +41,20 @@ def _inches(printed):
 
 
 def test_fra_values_are_the_printed_inches_in_metres():
-    fra = [r for r in LIMITS if r.rule.startswith("49 CFR")]
-    assert len(fra) == 5 + 3 + 5 + 12 + 4
+    fra = [r for r in LIMITS if r.rule.startswith("49 CFR") and r.unit == "m"]
+    profile = [r for r in fra if "uniform profile" in r.quantity]
+    assert len(profile) == 5 + 3 + 5 + 12 + 4
+    # crosslevel on tangent (5 + 4); within 62 ft (5 + 4); short warp (213.63(b) 5, 213.331(a) 4, (b) 4 + 1)
+    assert len(fra) - len(profile) == 9 + 9 + 14
     for row in fra:
         assert row.value == pytest.approx(_inches(row.printed) * IN, rel=1e-15)
-        assert row.status == "verified" and row.chord in FRA_CHORDS.values()
+        assert row.status == "verified"
+        assert (row.chord in FRA_CHORDS.values()) if row in profile else (
+            row.chord is None or row.chord in limits.FRA_BASES.values())
+    speeds = [r for r in LIMITS if r.rule.startswith("49 CFR") and r.unit == "m/s"]
+    assert len(speeds) == 2 * 5 + 4
+    for row in speeds:
+        assert row.value == pytest.approx(float(row.printed.removesuffix(" mph")) * 0.44704, rel=1e-15)
 
 
 def test_fra_213_63_and_213_331_as_printed():
@@ -90,7 +100,7 @@ def test_en13848_d1_limit_by_speed_band_with_status():
     edges = np.array([0, 80, 80.001, 120, 120.001, 160, 160.001, 230, 230.001, 300]) * KMH
     got = limits.en13848_d1_limit(edges)
     np.testing.assert_allclose(got.value * 1e3, [28, 28, 26, 26, 23, 23, 20, 20, 16, 16])
-    assert got.status == "secondary" and "check against the standard" in got.label
+    assert got.status == "unsourced" and "check against the standard" in got.label
     assert "V ≤ 80 km/h" in got.applies_to and "230 < V ≤ 300 km/h" in got.applies_to
     one = limits.en13848_d1_limit(160 * KMH)
     assert isinstance(one.value, float) and float(one) == 0.023 and one.applies_to == "band D1, 120 < V ≤ 160 km/h, immediate action limit"
@@ -116,7 +126,7 @@ def test_wheel_force_limit_is_90kN_plus_q0_capped_by_speed():
     assert grid.value.shape == (10, 3)
     np.testing.assert_allclose(grid.value, np.minimum(90e3 + np.array([50e3, 85e3, 110.3e3]), caps[:, None]))
     lim = limits.wheel_force_limit(0.0, 0.0)
-    assert lim.value == 90e3 and lim.status == "secondary" and lim.unit == "N"
+    assert lim.value == 90e3 and lim.status == "unsourced" and lim.unit == "N"
     with pytest.raises(ValueError, match=r"static_load \[N\]"):
         limits.wheel_force_limit(10.0, -1.0)
 
@@ -130,7 +140,7 @@ def test_bane_nor_joint_dip_tolerance():
 
 def test_limits_table_lists_rules_and_rejects_unknown():
     assert {r["rule"] for r in limits.limits_table()} == {
-        "49 CFR 213.63", "49 CFR 213.331", "EN 13848-5", "EN 14363", "Bane NOR"}
+        "49 CFR 213.63", "49 CFR 213.331", "49 CFR 213.9", "49 CFR 213.307", "EN 13848-5", "EN 14363", "Bane NOR"}
     with pytest.raises(ValueError, match=r"rule must be one of .*'Bane NOR'.*got 'GMRT2141'"):
         limits.limits_table("GMRT2141")
 
@@ -286,10 +296,15 @@ def test_order_and_band_are_checked():
 def test_en13848_allowable_sagitta_is_the_inverse():
     lam = np.geomspace(1.0, 200.0, 40)
     V = np.array([60.0, 250.0])[:, None] * KMH
-    allowed = limits.en13848_allowable_sagitta(lam, V)
-    assert allowed.value.shape == (2, 40) and allowed.status == "secondary"
+    allowed = limits.en13848_allowable_sagitta(lam, V, convention="railnb")
+    assert allowed.value.shape == (2, 40) and allowed.status == "unsourced"
     np.testing.assert_allclose(limits.d1_mean_to_peak(lam, allowed.value), limits.en13848_d1_limit(V).value *
                                np.ones((1, 40)), rtol=1e-10)
+    # the default, the strictest reading: its D1 at that sagitta is the limit, every other reading's below it
+    strict = limits.en13848_allowable_sagitta(lam[::8], V, convention="strictest")
+    np.testing.assert_allclose(limits.d1_mean_to_peak(lam[::8], strict.value, convention="strictest"),
+                               limits.en13848_d1_limit(V).value * np.ones((1, 5)), rtol=1e-10)
+    assert np.all(strict.value <= allowed.value[:, ::8] * (1 + 1e-12)) and "strictest" in strict.reading
 
 
 def test_bane_nor_allowable_sagitta():
@@ -304,7 +319,8 @@ def test_compare_margin_and_verdict():
     lim = limits.en13848_d1_limit(200 * KMH)
     ok = limits.compare("D1", "D1 mean-to-peak", 0.015, lim)
     bad = limits.compare("D1", "D1 mean-to-peak", 0.025, lim)
-    assert ok.margin == pytest.approx(0.005) and ok.passes is True and ok.status == "secondary"
+    assert ok.margin == pytest.approx(0.005) and ok.passes is True and ok.status == "unsourced"
+    assert ok.level == limits.LEVELS["EN 13848-5"] and "check against the standard" in ok.label
     assert bad.margin == pytest.approx(-0.005) and bad.passes is False
     many = limits.compare("D1", "D1", np.array([0.01, 0.03]), lim)
     assert list(many.passes) == [True, False]
@@ -314,13 +330,18 @@ def test_geometry_checks_flip_at_the_allowable_sagitta():
     lam, V = 12.0, 160 * KMH
     allowed = min(float(limits.en13848_allowable_sagitta(lam, V)), float(limits.fra_allowable_sagitta(lam, 6)),
                   float(limits.bane_nor_allowable_sagitta(lam, V)))
-    below = limits.geometry_checks(lam, 0.999 * allowed, V, track_class=6)
-    above = limits.geometry_checks(lam, 1.001 * allowed, V, track_class=6)
+    below = limits.geometry_checks(lam, 0.999 * allowed, V, track_class=6, insulated_joint=True)
+    above = limits.geometry_checks(lam, 1.001 * allowed, V, track_class=6, insulated_joint=True)
     assert all(c.passes for c in below) and not all(c.passes for c in above)
     assert len(below) == 2 + 3  # D1, Bane NOR, FRA 31/62/124 ft
     for c in below:
-        assert c.status in limits.STATUSES and c.source and c.unit == "m"
+        assert c.status in limits.STATUSES and c.source and c.unit == "m" and c.level
         assert c.margin == pytest.approx(c.limit - c.value)
+        # each criterion's own allowable sagitta: where its value meets its limit
+        assert c.value / (0.999 * allowed) * c.allowable_sagitta == pytest.approx(c.limit, rel=1e-9)
+    assert min(c.allowable_sagitta for c in below) == pytest.approx(allowed, rel=1e-9)
+    # Bane NOR's joint tolerance applies at a joint only, as in assess (one rule)
+    assert limits.BANE_NOR_CRITERION not in [c.name for c in limits.geometry_checks(lam, 0.001, V, track_class=6)]
 
 
 def test_no_limit_leaves_without_its_status():
@@ -339,7 +360,10 @@ def test_status_labels():
     assert limits.status_label("verified") == "verified"
     assert "check against the standard" in limits.status_label("secondary")
     assert "not a standard" in limits.status_label("model")
-    with pytest.raises(ValueError, match=r"status must be one of \('verified', 'secondary', 'model'\); got 'x'"):
+    assert "check against the standard" in limits.status_label("unsourced")
+    assert "not a standard's" in limits.status_label("illustrative")
+    with pytest.raises(ValueError, match=r"status must be one of \('verified', 'secondary', 'unsourced', "
+                                         r"'illustrative', 'model'\); got 'x'"):
         limits.status_label("x")
 
 
@@ -392,3 +416,107 @@ def test_a_reading_is_checked():
         _bandpass.check_reading((4, "-6 dB", "zero", 1))
     with pytest.raises(ValueError, match=r"step \[m\] must be below"):
         _bandpass.sampled(np.zeros(10), 2.0, 3.0, 25.0, _bandpass.Reading())
+
+
+# -- FRA as its text reads: a dip in one rail, the curve's cant deficiency, class speeds ---------------
+
+
+def sliding_pair(wavelength, sagitta, base, dx=0.002):
+    """The largest crosslevel difference between two points less than ``base`` apart, by brute
+    force: every pair on a fine grid of the dip in one rail (the other rail straight)."""
+    s = np.arange(-base - 1.0, wavelength + base + 1.0, dx)
+    eta = dip(s, wavelength, sagitta)
+    steps = int(np.floor(base / dx - 1e-9))  # "less than base apart"
+    lags = sorted({*range(1, steps + 1, max(1, steps // 400)), steps})
+    return max(np.max(np.abs(eta[k:] - eta[:eta.size - k])) for k in lags)
+
+
+@settings(max_examples=25, deadline=None)
+@given(wavelength=st.floats(1.0, 150.0), base=st.floats(2.0, 20.0))
+def test_crosslevel_difference_equals_two_points_slid_over_the_sampled_dip(wavelength, base):
+    brute = sliding_pair(wavelength, 0.01, base, dx=min(0.01, wavelength / 2000, base / 2000))
+    assert limits.crosslevel_difference(wavelength, 0.01, base) == pytest.approx(brute, rel=2e-3, abs=1e-7)
+
+
+def test_a_dip_in_one_rail_is_a_crosslevel_error():
+    # the issue's case: a 40 m dip on class 4 passes the profile up to 111 mm, crosslevel allows 1 1/4 in
+    both = limits.fra_allowable_sagitta(40.0, 4)
+    one = limits.fra_allowable_sagitta(40.0, 4, rails="one")
+    assert round(float(both.value) * 1e3, 1) == 111.2 and float(one.value) == pytest.approx(1.25 * IN)
+    checks = limits.geometry_checks(40.0, 0.046, 60 * KMH, track_class=4, rails="one")
+    failing = [c.name for c in checks if not c.passes]
+    assert failing == ["49 CFR 213.63 class 4, crosslevel on tangent", "49 CFR 213.63 class 4, crosslevel difference, 62 ft"]
+    assert all(c.passes for c in limits.geometry_checks(40.0, 0.046, 60 * KMH, track_class=4))  # both rails
+    # in a curve the tangent row gives way; the difference within 62 ft stays
+    curved = limits.fra_limits(4, rails="one", curved=True)
+    assert list(curved) == ["62 ft chord", "crosslevel difference, 62 ft"]
+    # classes 6-9: the short warp within 10 ft on curved track (213.331(a))
+    assert list(limits.fra_limits(7, rails="one", curved=True)) == [
+        "31 ft chord", "62 ft chord", "124 ft chord", "crosslevel difference, 62 ft", "short warp, 10 ft"]
+    assert limits.fra_limits(7, rails="one", curved=True)["short warp, 10 ft"].value == pytest.approx(1.125 * IN)
+    with pytest.raises(ValueError, match=r"rails must be one of \('both', 'one'\).*got 'left'"):
+        limits.fra_limits(4, rails="left")
+
+
+def test_a_cant_deficiency_above_5_in_applies_the_tables_b():
+    curve = {"cant_deficiency": 0.15, "h_cg": 1.8, "gauge": 1.5}  # 5.9 in
+    at_5 = {c.name: c for c in limits.geometry_checks(10.0, 0.01, 100 * KMH, track_class=5, curve=curve)}
+    assert at_5["49 CFR 213.63 class 5, 62 ft chord"].limit == pytest.approx(1.0 * IN)  # not 1 1/4 in
+    assert at_5["49 CFR 213.63 class 5, 31 ft chord"].limit == pytest.approx(1.0 * IN)
+    below = {c.name: c for c in limits.geometry_checks(10.0, 0.01, 100 * KMH, track_class=5,
+                                                       curve={**curve, "cant_deficiency": 0.12})}
+    assert below["49 CFR 213.63 class 5, 62 ft chord"].limit == pytest.approx(1.25 * IN)
+    # a one-rail dip there: 213.63(b)'s short warp within 10 ft, 1 1/2 in
+    one = limits.fra_limits(5, rails="one", curved=True, cant_deficiency=0.15)
+    assert one["short warp, 10 ft"].value == pytest.approx(1.5 * IN)
+    # class 8 above 7 in: the short warp of 213.331(b)'s footnote, 3/4 in
+    assert limits.fra_limits(8, rails="one", curved=True, cant_deficiency=0.19)["short warp, 10 ft"].value == \
+        pytest.approx(0.75 * IN)
+    assert limits.fra_limits(8, rails="one", curved=True, cant_deficiency=0.15)["short warp, 10 ft"].value == \
+        pytest.approx(1.0 * IN)
+
+
+def test_fra_class_speeds_as_printed():
+    freight = [limits.fra_class_speed(c, "freight").value / 0.44704 for c in range(1, 10)]
+    passenger = [limits.fra_class_speed(c, "passenger").value / 0.44704 for c in range(1, 10)]
+    assert np.allclose(freight, [10, 25, 40, 60, 80, 110, 125, 160, 220])
+    assert np.allclose(passenger, [15, 30, 60, 80, 90, 110, 125, 160, 220])
+    assert limits.fra_class_speed(5).status == "verified" and "213.9" in limits.fra_class_speed(5).source
+    with pytest.raises(ValueError, match=r"traffic must be one of \('passenger', 'freight'\).*got 'mixed'"):
+        limits.fra_class_speed(4, "mixed")
+
+
+# -- EN 13848-5 D1: the strictest of the plausible readings ------------------------------------------
+
+
+def test_the_plausible_readings_and_the_strictest():
+    assert len(limits.PLAUSIBLE_READINGS) == 28 and limits.RAILNB_READING in limits.PLAUSIBLE_READINGS
+    lam = np.array([2.0, 5.0, 20.0, 25.0])
+    table = limits.band_readings(lam)
+    assert table.shape == (28, 4)
+    strict = limits.strictest_band_value(lam, 0.01)
+    np.testing.assert_allclose(strict.value, 0.01 * table.max(axis=0))
+    np.testing.assert_allclose(strict.lowest, 0.01 * table.min(axis=0))
+    np.testing.assert_allclose(strict.railnb, limits.d1_mean_to_peak(lam, 0.01))
+    # at 20-25 m the readings part by tens of per cent: railnb's reading is not the strictest
+    assert np.all(strict.value[2:] > 1.25 * strict.railnb[2:])
+    # each reading's value is the sampled dip through that reading's filter
+    for reading in (limits.PLAUSIBLE_READINGS[0], limits.PLAUSIBLE_READINGS[-1], _bandpass.Reading(3, "-3 dB", "zero")):
+        assert limits.band_mean_to_peak(20.0, 1.0, reading=reading) == pytest.approx(
+            _bandpass.sampled_peak(20.0, 3.0, 25.0, reading), rel=2e-4)
+    one = limits.strictest_band_value(25.0, 0.01)
+    assert one.reading in limits.PLAUSIBLE_READINGS and "railnb's reading of the filter" in one.text
+    with pytest.raises(ValueError, match=r"convention must be 'strictest'.*got 'loose'"):
+        limits.d1_mean_to_peak(10.0, 0.01, convention="loose")
+    with pytest.raises(ValueError, match=r"readings must hold at least one"):
+        limits.band_readings(10.0, readings=())
+
+
+def test_the_verdict_takes_the_strictest_reading_and_says_so():
+    (d1,) = [c for c in limits.geometry_checks(22.0, 0.01, 250 * KMH) if c.name == limits.D1_CRITERION]
+    assert d1.value == pytest.approx(float(limits.strictest_band_value(22.0, 0.01).value))
+    assert d1.value > 1.2 * float(limits.d1_mean_to_peak(22.0, 0.01))
+    assert "strictest of 28" in d1.reading and "railnb's reading of the filter" in d1.label
+    (own,) = [c for c in limits.geometry_checks(22.0, 0.01, 250 * KMH, convention="railnb")
+              if c.name == limits.D1_CRITERION]
+    assert own.value == pytest.approx(float(limits.d1_mean_to_peak(22.0, 0.01)))
