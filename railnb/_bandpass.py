@@ -339,3 +339,26 @@ def sampled_peak(wavelength: float, short: float, long: float, reading: Reading,
         if denominator < 0.0:
             return float(b - 0.125 * (a - c) ** 2 / denominator)
     return float(y[i])
+
+
+# -- a zero-phase low-pass of a time signal (EN 14363's force, as railnb reads it) ---------------
+
+
+def lowpass(values, step: float, cutoff: float, order: int = 4, pad=None):
+    """A sampled signal through a Butterworth low-pass of ``order`` at ``cutoff`` [1/unit of
+    ``step``], applied forward and backward (zero phase: −6 dB at the cut-off). The ends are
+    held at their first and last values over ``pad`` (default four cut-off periods), so that
+    a record that starts and ends at rest is filtered as if it went on at rest."""
+    from scipy import signal
+
+    x = np.asarray(values, dtype=float)
+    if x.ndim != 1:
+        raise ValueError(f"values must be 1-D; got shape {x.shape}")
+    fs = 1.0 / step
+    if fs <= 2.0 * cutoff:
+        raise ValueError(f"step must be below {0.5 / cutoff:.6g} (half a period of the cut-off) for a "
+                         f"low-pass at {cutoff:g}; got {step!r}")
+    sos = signal.butter(order, cutoff, "lowpass", fs=fs, output="sos")
+    width = int(np.ceil((4.0 / cutoff if pad is None else float(pad)) / step))
+    extended = np.concatenate([np.full(width, x[0]), x, np.full(width, x[-1])])
+    return signal.sosfiltfilt(sos, extended, padtype=None)[width:width + x.size]

@@ -41,12 +41,13 @@ References
 
 from __future__ import annotations
 
+from functools import lru_cache
 from typing import NamedTuple
 
 import numpy as np
 from scipy.optimize import brentq
 
-from . import _modes, _peaks, defect
+from . import _bandpass, _modes, _peaks, defect
 from ._validation import as_output, check
 
 __all__ = [
@@ -615,3 +616,115 @@ def force_spectrum(n, damping_ratio=0.0, mass_ratio=1.0, force="contact"):
     top, low, rtop, rlow = _force_extremes(n, zeta, r)
     out = (top, low, rtop, rlow, np.maximum(np.maximum(top, rtop), 0.0), np.minimum(np.minimum(low, rlow), 0.0))
     return ShockSpectrum(*(as_output(v) for v in out))
+
+
+# -- the force as EN 14363 measures it: low-passed at 20 Hz ----------------------------------------
+
+__all__ += ["LOWPASS_CUTOFF", "LOWPASS_ORDER", "lowpassed_force_extremes"]
+
+#: EN 14363 / UIC 518 evaluate the vertical wheel force low-passed at 20 Hz (UIC 518's test
+#: table as reproduced on https://www.gensys.se/course/UIC518_tests.html, secondary). The
+#: filter's type and order are not given there: railnb reads it as a Butterworth low-pass of
+#: order :data:`LOWPASS_ORDER` at this cut-off, applied forward and backward (zero phase,
+#: −6 dB at the cut-off). [Hz]
+LOWPASS_CUTOFF = 20.0
+#: The Butterworth order of railnb's reading of EN 14363's low-pass. [-]
+LOWPASS_ORDER = 4
+_PER_PERIOD = 40  # samples per T_n (or per T₁, where the dip is shorter)
+
+
+def lowpassed_force_extremes(n, damping_ratio=0.0, mass_ratio=1.0, cutoff_period=LOWPASS_CUTOFF * 0.0257,
+                             force="contact"):
+    r"""The largest and smallest force of the whole passage low-passed as EN 14363 measures it, per F₀.
+
+    .. math:: \max_t \mathcal{L}\left[\frac{P}{F_0}\right](t), \qquad
+              \min_t \mathcal{L}\left[\frac{P}{F_0}\right](t)
+
+    with P/F₀ the passage of :func:`force_spectrum` (zero before the dip, the dip, the ringing
+    after it) and 𝓛 the zero-phase Butterworth low-pass of order :data:`LOWPASS_ORDER` at the
+    cut-off f_c (railnb's reading of EN 14363's 20 Hz low-pass, :data:`LOWPASS_CUTOFF`).
+
+    Parameters
+    ----------
+    n : array_like
+        Frequency ratio n = T₁/T_n, in (0, 1000]. [-]
+    damping_ratio : array_like, optional
+        ζ in [0, 1). [-]
+    mass_ratio : array_like, optional
+        m_NSM/(m_NSM + m_TRACK), in (0, 1]; ignored for ``force="track"``. [-]
+    cutoff_period : float, optional
+        f_c·T_n, the cut-off in units of the natural frequency's period, > 0 (default 20 Hz
+        with the case study's T_n = 0.0257 s). [-]
+    force : {"contact", "track"}, optional
+        The wheel–rail contact force P (default) or the force into the track F. [-]
+
+    Returns
+    -------
+    (max, min) : tuple of float or ndarray
+        The low-passed force's extremes per F₀, broadcast over n, ζ and the mass ratio. [-]
+
+    Notes
+    -----
+    The passage is sampled at 1/40 of the shorter of T_n and T₁, with samples at the dip's
+    ends (where the contact force jumps, the mean of its two sides), from four cut-off periods
+    before the dip to four after it, the ends held at rest (the filter's memory has faded by
+    then); the extremes are sought up to two cut-off periods after the dip and refined by the
+    parabola through their three samples (the maximum within 1e-3 of a sampling sixteen times
+    as fine for n ≥ 1, tested). The low-pass can overshoot: where the passage holds a fast
+    swing the low-passed maximum exceeds the unfiltered one (by 7.7 % at n ≈ 5, ζ = 0.2,
+    m_NSM/M = 0.7, f_c T_n = 0.42, tested), so neither reading bounds the other:
+    :func:`railnb.assessment.allowable_sagitta` takes the stricter. The low-passed minimum is
+    given for completeness: lift-off is an instant, judged on the unfiltered force.
+
+    Examples
+    --------
+    The case study's 5.35 m dip at 300 km/h (n = 2.5): the 20 Hz low-pass takes most of the
+    swing, the contact force's peak from 0.143 F₀ to 0.067 F₀:
+
+    >>> top, low = lowpassed_force_extremes(2.5, 0.0, 1000 / 1426, 20.0 * 0.02572)
+    >>> round(float(force_spectrum(2.5, 0.0, 1000 / 1426).overall_max), 3), round(float(top), 3)
+    (0.143, 0.067)
+    """
+    n, zeta, r = _force_inputs(n, damping_ratio, mass_ratio, force)
+    c = float(check("cutoff_period", cutoff_period, "-", 0.0, low_open=True))
+    shape = np.broadcast_shapes(n.shape, zeta.shape, r.shape)
+    top, low = np.empty(shape), np.empty(shape)
+    for index in np.ndindex(shape):
+        top[index], low[index] = _lowpassed(float(np.broadcast_to(n, shape)[index]),
+                                            float(np.broadcast_to(zeta, shape)[index]),
+                                            float(np.broadcast_to(r, shape)[index]), c, force)
+    return as_output(top), as_output(low)
+
+
+@lru_cache(maxsize=4096)
+def _lowpassed(n, zeta, r, cutoff_period, force, per_period=_PER_PERIOD):
+    """(max, min) of the low-passed passage at one point (kept: a dashboard asks again). The
+    grid has samples at the dip's ends, where the contact force jumps; they take the mean of
+    the two sides, so that the sampled passage integrates like the continuous one."""
+    count = int(np.ceil(per_period * max(1.0, n) - 1e-9))  # steps over the dip
+    step = n / count  # ≤ min(1, n)/per_period, in units of T_n
+    pad = int(np.ceil(4.0 / cutoff_period / step))
+    tau = np.arange(-pad, count + pad + 1) * step
+    mu = np.maximum(tau / n, 0.0)
+    if force == "contact":
+        value = defect.contact_force(mu, n, r, zeta)
+    else:
+        value = defect.track_force(mu, n, zeta)
+    value = np.where(tau >= 0.0, value, 0.0)
+    if force == "contact":  # the samples on the jumps take the mean of both sides (second order)
+        value[pad] *= 0.5
+        after = defect.contact_force(np.nextafter(1.0, 2.0), n, r, zeta)
+        value[pad + count] = 0.5 * (value[pad + count] + after)
+    smooth = _bandpass.lowpass(value, step, cutoff_period, LOWPASS_ORDER, pad=0.0)
+    keep = tau <= n + 2.0 / cutoff_period
+    return _refined(smooth[keep], np.argmax), -_refined(-smooth[keep], np.argmax)
+
+
+def _refined(y, arg):
+    i = int(arg(y))
+    if 0 < i < y.size - 1:
+        a, b, c = y[i - 1], y[i], y[i + 1]
+        d = a - 2.0 * b + c
+        if d < 0.0:
+            return float(b - 0.125 * (a - c) ** 2 / d)
+    return float(y[i])
