@@ -39,11 +39,13 @@ from __future__ import annotations
 import math
 import os
 from concurrent.futures import ProcessPoolExecutor
+from functools import lru_cache
+from pathlib import Path
 from typing import NamedTuple
 
 import numpy as np
 
-from . import defect, interaction, track
+from . import defect, export, interaction, track
 from ._validation import check
 
 __all__ = ["OneDof", "equivalent_one_dof", "one_dof_contact_force", "one_dof_track_force",
@@ -373,3 +375,130 @@ def increment_map(track_, wheel, speeds, wavelengths, sagitta, *, client=None, m
                     if progress:
                         progress(i + 1, total)
     return out.reshape(V.size, L.size)
+
+
+# -- the map over speed × wavelength, as data -------------------------------------------------------
+
+__all__ += ["IncrementMap", "MAP_FILE", "MapBorder", "read_increment_map", "write_increment_map", "trusted_wavelengths",
+            "paper_model_border"]
+
+#: The shipped map of notebook 09 (package data): the case study's track and wheel, a 1 mm dip,
+#: 50–400 km/h × 1–40 m, written by ``python -m scripts.increment_map``.
+MAP_FILE = Path(__file__).resolve().parent / "data" / "increment_map.csv"
+
+
+class IncrementMap(NamedTuple):
+    """The ratio of the paper's peak contact-force increment to the beam model's."""
+
+    speed_kmh: np.ndarray  #: the map's speeds, columns. [km/h]
+    wavelength: np.ndarray  #: its wavelengths, rows. [m]
+    ratio: np.ndarray  #: ratio[i, j] at wavelength[i], speed_kmh[j]; NaN: refused. [-]
+    sagitta: float  #: [m]
+    wheel_mass: float  #: [kg]
+    wheel_load: float  #: [N]
+
+
+
+def write_increment_map(path, data):
+    """Write an :class:`IncrementMap` as CSV with a row of units (:func:`railnb.export.write_csv`)."""
+    table = export.grid_table("speed", "km/h", data.speed_kmh, "wavelength", "m", data.wavelength,
+                              "ratio", "-", data.ratio)
+    table.update({"sagitta": ("m", [data.sagitta]), "wheel_mass": ("kg", [data.wheel_mass]),
+                  "wheel_load": ("N", [data.wheel_load])})
+    return export.write_csv(path, table)
+
+
+def read_increment_map(path=MAP_FILE):
+    """Read the map :func:`write_increment_map` wrote. Returns :class:`IncrementMap`."""
+    t = export.read_csv(path)
+    for name, unit in (("speed", "km/h"), ("wavelength", "m"), ("ratio", "-"), ("sagitta", "m")):
+        if t.get(name, (None,))[0] != unit:
+            raise ValueError(f"{path}: column {name!r} [{unit}] missing or in another unit")
+    V = np.unique(t["speed"][1])
+    lam = np.unique(t["wavelength"][1])
+    ratio = t["ratio"][1].reshape(lam.size, V.size)
+    return IncrementMap(V, lam, ratio, float(t["sagitta"][1][0]), float(t["wheel_mass"][1][0]),
+                        float(t["wheel_load"][1][0]))
+
+
+def trusted_wavelengths(data, tolerance=0.1):
+    """For each speed of the map, the shortest wavelength from which on the paper's model is
+    within ±``tolerance`` of the beam model at every longer wavelength of the map.
+
+    Returns
+    -------
+    ndarray
+        One wavelength per speed, NaN where even the longest is outside. [m]
+
+    Examples
+    --------
+    >>> m = IncrementMap(np.array([100.0, 300.0]), np.array([1.0, 2.0, 4.0]),
+    ...                  np.array([[0.95, 0.7], [0.97, 0.85], [1.0, 0.99]]), 1e-3, 1000.0, 112.5e3)
+    >>> trusted_wavelengths(m).tolist()
+    [1.0, 4.0]
+    """
+    inside = np.abs(data.ratio - 1.0) <= tolerance  # NaN (refused) is outside
+    out = np.full(data.speed_kmh.size, np.nan)
+    for j in range(data.speed_kmh.size):
+        outside = np.flatnonzero(~inside[:, j])
+        first = 0 if outside.size == 0 else outside[-1] + 1
+        if first < data.wavelength.size:
+            out[j] = data.wavelength[first]
+    return out
+
+
+class MapBorder(NamedTuple):
+    """Where the paper's model leaves ±tolerance of the beam model on a map (:func:`paper_model_border`)."""
+
+    #: The largest frequency ratio n = λ/(V T_n) of a cell outside the tolerance. [-]
+    frequency_ratio: float
+    #: The smallest ratio of the map (the paper's model lowest against the beam model). [-]
+    lowest_ratio: float
+    #: The tolerance. [-]
+    tolerance: float
+
+
+@lru_cache(maxsize=8)
+def _border(path, tolerance):
+    data = read_increment_map(path)
+    one = equivalent_one_dof(*_map_track_and_wheel(data))
+    n = data.wavelength[:, None] / (data.speed_kmh[None, :] / 3.6 * one.natural_period)
+    outside = ~(np.abs(data.ratio - 1.0) <= tolerance)  # NaN (refused) counts as outside
+    return MapBorder(float(n[outside].max()), float(np.nanmin(data.ratio)), float(tolerance))
+
+
+def _map_track_and_wheel(data):
+    """The track and wheel a shipped map is for: the case study's, as the map's own wheel says."""
+    from .presets import CASE_STUDY
+
+    return interaction.DiscreteTrack.from_case(CASE_STUDY), interaction.Wheel(data.wheel_mass, data.wheel_load)
+
+
+def paper_model_border(path=MAP_FILE, tolerance=0.1):
+    """Where the paper's model holds on a map: above which n every cell is within ±``tolerance``.
+
+    Parameters
+    ----------
+    path : path-like, optional
+        A map written by :func:`write_increment_map`; default the shipped one
+        (:data:`MAP_FILE`, the case study's track and wheel). [-]
+    tolerance : float, optional
+        The band around 1 within which the paper's peak contact-force increment counts as the
+        beam model's, > 0. [-]
+
+    Returns
+    -------
+    MapBorder
+        ``frequency_ratio``: the largest n = λ/(V T_n) of a cell outside the band (T_n of the
+        paper's model of the map's track and wheel); ``lowest_ratio``; ``tolerance``.
+
+    Examples
+    --------
+    The shipped map: outside ±10 % only below n = 1.49, down to 0.65 of the beam model.
+
+    >>> b = paper_model_border()
+    >>> round(b.frequency_ratio, 2), round(b.lowest_ratio, 2)
+    (1.49, 0.65)
+    """
+    tolerance = float(check("tolerance", tolerance, "-", 0.0, low_open=True))
+    return _border(str(path), tolerance)

@@ -1,6 +1,6 @@
 """Make notebook 09's map: where the paper's model holds, over speed × wavelength.
 
-    python -m scripts.increment_map              # the full map -> notebooks/data/increment_map.csv
+    python -m scripts.increment_map              # the full map -> railnb/data/increment_map.csv
     python -m scripts.increment_map --check 3    # recompute 3 cells of the file and compare
 
 Each cell is the ratio of the paper's peak contact-force increment to the beam model's
@@ -25,7 +25,7 @@ import numpy as np
 from railnb.dashboards import model_ladder
 
 ROOT = Path(__file__).resolve().parents[1]
-OUT = ROOT / "notebooks" / model_ladder.MAP_FILE
+OUT = model_ladder.MAP_FILE
 
 
 def progress_bar(stream=sys.stderr):

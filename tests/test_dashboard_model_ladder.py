@@ -13,7 +13,6 @@ import math
 import os
 import re
 import signal
-from pathlib import Path
 
 import matplotlib.pyplot as plt
 import numpy as np
@@ -24,7 +23,7 @@ from railnb.dashboards import _ladder_runs, model_ladder
 from railnb.dashboards.model_ladder import ModelLadderDashboard
 from railnb.presets import CASE_STUDY, LAYER_NAMES
 
-SHIPPED_MAP = Path(__file__).resolve().parents[1] / "notebooks" / model_ladder.MAP_FILE
+SHIPPED_MAP = model_ladder.MAP_FILE
 FAST = {"speed": 360.0, "wavelength": 2.5}  # a short run: ~2000 steps
 
 
@@ -295,7 +294,7 @@ def test_map_round_trip_and_plot(tmp_path):
 
 @pytest.mark.skipif(not SHIPPED_MAP.is_file(), reason="the map is made by scripts/increment_map.py")
 def test_shipped_map_is_what_its_script_computes_now():
-    """The grid, the case and a few cells of notebooks/data/increment_map.csv, recomputed."""
+    """The grid, the case and a few cells of railnb/data/increment_map.csv, recomputed."""
     data = model_ladder.read_increment_map(SHIPPED_MAP)
     np.testing.assert_array_equal(data.speed_kmh, model_ladder.MAP_SPEEDS_KMH)
     np.testing.assert_array_equal(data.wavelength, model_ladder.MAP_WAVELENGTHS)

@@ -200,3 +200,17 @@ def test_bad_input(case_track, wheel):
     with pytest.raises(ValueError, match=r"sagitta \[m\]"):
         model_comparison.one_dof_contact_force(model_comparison.equivalent_one_dof(case_track, wheel),
                                                30.0, 10.0, -1.0, [0.0])
+
+
+def test_the_shipped_map_says_where_the_paper_model_holds():
+    # the border the verdict reads (railnb.assessment): every cell above it within ±10 %
+    from railnb import units
+
+    data = model_comparison.read_increment_map()
+    border = model_comparison.paper_model_border()
+    one = model_comparison.equivalent_one_dof(*model_comparison._map_track_and_wheel(data))
+    n = data.wavelength[:, None] / (units.kmh_to_ms(data.speed_kmh)[None, :] * one.natural_period)
+    assert np.all(np.abs(data.ratio[n > border.frequency_ratio] - 1) <= 0.1)
+    assert np.any(np.abs(data.ratio[n >= border.frequency_ratio] - 1) > 0.1)
+    assert border.lowest_ratio == pytest.approx(np.nanmin(data.ratio)) and border.lowest_ratio < 0.7
+    assert model_comparison.paper_model_border(tolerance=0.2).frequency_ratio < border.frequency_ratio

@@ -42,10 +42,12 @@ The map
 -------
 :func:`increment_map` computes the ratio of the paper's peak contact-force increment to
 the beam model's over speed × wavelength (:func:`railnb.model_comparison.increment_map`,
-in parallel); ``scripts/increment_map.py`` writes it to ``notebooks/data/increment_map.csv``
-(:func:`write_increment_map`, a CSV with a row of units), which notebook 09 reads
-(:func:`read_increment_map`), draws (:func:`plot_increment_map`, the ±10 % region
-outlined) and puts into words (:func:`trusted_wavelengths`).
+in parallel); ``scripts/increment_map.py`` writes it to ``railnb/data/increment_map.csv``
+(:func:`railnb.model_comparison.write_increment_map`, a CSV with a row of units, shipped as
+package data: :data:`railnb.model_comparison.MAP_FILE`), which notebook 09 reads
+(:func:`railnb.model_comparison.read_increment_map`), draws (:func:`plot_increment_map`, the
+±10 % region outlined) and puts into words (:func:`railnb.model_comparison.trusted_wavelengths`);
+the verdict reads its border (:func:`railnb.model_comparison.paper_model_border`).
 """
 
 from __future__ import annotations
@@ -59,14 +61,13 @@ from concurrent.futures import ProcessPoolExecutor
 from concurrent.futures.process import BrokenProcessPool
 from dataclasses import dataclass
 from functools import cached_property
-from pathlib import Path
-from typing import NamedTuple
 
 import ipywidgets as widgets
 import numpy as np
 from matplotlib.collections import PolyCollection
 
-from .. import design, export, interaction, model_comparison, track, units, winkler
+from .. import design, interaction, model_comparison, track, units, winkler
+from ..model_comparison import IncrementMap, read_increment_map, trusted_wavelengths, write_increment_map
 from ..presets import CASE_STUDY, LAYER_NAMES
 from . import _ladder_runs
 from ._base import Dashboard, Memo, slider
@@ -114,8 +115,8 @@ MAP_SPEEDS_KMH = np.arange(50.0, 401.0, 25.0)
 MAP_WAVELENGTHS = np.round(np.geomspace(1.0, 40.0, 14), 3)
 #: The map's sagitta: 1 mm, the default of the sliders. [m]
 MAP_SAGITTA = 1e-3
-#: Where the notebooks keep the map (relative to ``notebooks/``).
-MAP_FILE = Path("data") / "increment_map.csv"
+#: Where railnb keeps the map (package data): :data:`railnb.model_comparison.MAP_FILE`.
+MAP_FILE = model_comparison.MAP_FILE
 
 _FLIGHT = "#f4c2c2"
 
@@ -716,17 +717,6 @@ class ModelLadderDashboard(Dashboard):
 # ------------------------------------------------------------------------------------------
 
 
-class IncrementMap(NamedTuple):
-    """The ratio of the paper's peak contact-force increment to the beam model's."""
-
-    speed_kmh: np.ndarray  #: the map's speeds, columns. [km/h]
-    wavelength: np.ndarray  #: its wavelengths, rows. [m]
-    ratio: np.ndarray  #: ratio[i, j] at wavelength[i], speed_kmh[j]; NaN: refused. [-]
-    sagitta: float  #: [m]
-    wheel_mass: float  #: [kg]
-    wheel_load: float  #: [N]
-
-
 def map_track_and_wheel(case=CASE_STUDY):
     """The track and wheel the shipped map is for: ``case``'s, as :meth:`DiscreteTrack.from_case`
     maps its layers, and its m_NSM and Q (no primary suspension).
@@ -768,54 +758,6 @@ def increment_map(speeds_kmh=MAP_SPEEDS_KMH, wavelengths=MAP_WAVELENGTHS, sagitt
     ratio = model_comparison.increment_map(t, w, units.kmh_to_ms(V), lam, sagitta, progress=progress,
                                            max_workers=max_workers, client=client, after=AFTER)
     return IncrementMap(V, lam, ratio.T, float(sagitta), w.mass, w.load)
-
-
-def write_increment_map(path, data):
-    """Write an :class:`IncrementMap` as CSV with a row of units (:func:`railnb.export.write_csv`)."""
-    table = export.grid_table("speed", "km/h", data.speed_kmh, "wavelength", "m", data.wavelength,
-                              "ratio", "-", data.ratio)
-    table.update({"sagitta": ("m", [data.sagitta]), "wheel_mass": ("kg", [data.wheel_mass]),
-                  "wheel_load": ("N", [data.wheel_load])})
-    return export.write_csv(path, table)
-
-
-def read_increment_map(path=MAP_FILE):
-    """Read the map :func:`write_increment_map` wrote. Returns :class:`IncrementMap`."""
-    t = export.read_csv(path)
-    for name, unit in (("speed", "km/h"), ("wavelength", "m"), ("ratio", "-"), ("sagitta", "m")):
-        if t.get(name, (None,))[0] != unit:
-            raise ValueError(f"{path}: column {name!r} [{unit}] missing or in another unit")
-    V = np.unique(t["speed"][1])
-    lam = np.unique(t["wavelength"][1])
-    ratio = t["ratio"][1].reshape(lam.size, V.size)
-    return IncrementMap(V, lam, ratio, float(t["sagitta"][1][0]), float(t["wheel_mass"][1][0]),
-                        float(t["wheel_load"][1][0]))
-
-
-def trusted_wavelengths(data, tolerance=0.1):
-    """For each speed of the map, the shortest wavelength from which on the paper's model is
-    within ±``tolerance`` of the beam model at every longer wavelength of the map.
-
-    Returns
-    -------
-    ndarray
-        One wavelength per speed, NaN where even the longest is outside. [m]
-
-    Examples
-    --------
-    >>> m = IncrementMap(np.array([100.0, 300.0]), np.array([1.0, 2.0, 4.0]),
-    ...                  np.array([[0.95, 0.7], [0.97, 0.85], [1.0, 0.99]]), 1e-3, 1000.0, 112.5e3)
-    >>> trusted_wavelengths(m).tolist()
-    [1.0, 4.0]
-    """
-    inside = np.abs(data.ratio - 1.0) <= tolerance  # NaN (refused) is outside
-    out = np.full(data.speed_kmh.size, np.nan)
-    for j in range(data.speed_kmh.size):
-        outside = np.flatnonzero(~inside[:, j])
-        first = 0 if outside.size == 0 else outside[-1] + 1
-        if first < data.wavelength.size:
-            out[j] = data.wavelength[first]
-    return out
 
 
 def plot_increment_map(data, ax=None, *, tolerance=0.1, h_track=None, m_nsm=None, m_track=None, marker=None):
