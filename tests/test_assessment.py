@@ -5,7 +5,7 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from railnb import assessment, defect, design, limits, loads, presets, shock_spectrum, track
+from railnb import assessment, defect, design, limits, loads, model_comparison, presets, shock_spectrum, track
 
 KMH = 1 / 3.6
 
@@ -24,7 +24,8 @@ def track_of(case):
 
 def brute_allowable(lam, V, Q, h, m_nsm, m_track, limit, semi=0.0, zeta=0.0, force="contact"):
     """Bisection on α of a dense sampling of the passage: the largest α for which the sampled
-    Q + Q_I + α·(force increment) stays ≤ the limit and Q + Q_I + α·P ≥ 0 everywhere."""
+    Q + Q_I + α·(force increment) of the outer wheel stays ≤ the limit and the inner wheel's
+    Q − Q_I + α·P ≥ 0 everywhere."""
     M = m_nsm + m_track
     n = lam / (V * 2 * np.pi * np.sqrt(M / h))
     r, scale = m_nsm / M, h * m_nsm / M
@@ -35,7 +36,7 @@ def brute_allowable(lam, V, Q, h, m_nsm, m_track, limit, semi=0.0, zeta=0.0, for
     X = P if force == "contact" else scale * defect.track_force(mu, n, zeta)
 
     def ok(alpha):
-        return np.all(Q + semi + alpha * X <= limit) and np.all(Q + semi + alpha * P >= 0.0)
+        return np.all(Q + semi + alpha * X <= limit) and np.all(Q - semi + alpha * P >= 0.0)
 
     lo, hi = 0.0, 1e-4
     while ok(hi):
@@ -64,7 +65,7 @@ def test_allowable_sagitta_equals_bisection_on_a_dense_sampling_of_the_passage(c
     Q, h, m_nsm, m_track = track_of(case)
     semi = float(loads.semi_static_load(Q, cant, 1.8, 1.5))
     limit = limits.wheel_force_limit(V, Q).value
-    a = assessment.allowable_sagitta(lam, V, Q, h, m_nsm, m_track, limit, semi, zeta, force)
+    a = assessment.allowable_sagitta(lam, V, Q, h, m_nsm, m_track, limit, semi, zeta, force, reading="unfiltered")
     brute = brute_allowable(lam, V, Q, h, m_nsm, m_track, limit, semi, zeta, force)
     # the sampled extremes are never beyond the exact ones: the brute force allows as much or a
     # little more, by the sampling's error
@@ -94,7 +95,8 @@ def test_allowable_sagitta_puts_the_force_exactly_at_the_limit():
     M = m_nsm + m_track
     limit = limits.wheel_force_limit(V, Q).value
     for force in ("contact", "track"):
-        a = assessment.allowable_sagitta(lam, V, Q, h, m_nsm, m_track, limit, force=force, damping_ratio=0.05)
+        a = assessment.allowable_sagitta(lam, V, Q, h, m_nsm, m_track, limit, force=force, damping_ratio=0.05,
+                                         reading="unfiltered")
         assert a.governed_by == "force limit"
         n = lam / (V * track.natural_period(h, m_nsm, m_track))
         peak = shock_spectrum.force_spectrum(n, 0.05, m_nsm / M, force).overall_max
@@ -136,10 +138,12 @@ def test_allowable_sagitta_broadcasts_and_returns_text_per_point():
                                            limits.wheel_force_limit(V[j], Q))
             assert one.sagitta == pytest.approx(a.sagitta[i, j], rel=1e-12)
             assert one.governed_by == a.governed_by[i, j] and isinstance(one.governed_by, str)
-    # Q_I from a curve: less room for the force, more for lift-off
+    # Q_I from a curve: less room for the force on the outer wheel, less static load to lose on
+    # the inner one: both sagittas fall
     semi = assessment.allowable_sagitta(5.0, 120 * KMH, Q, h, m_nsm, m_track, 125e3, semi_static_load=10e3)
     flat = assessment.allowable_sagitta(5.0, 120 * KMH, Q, h, m_nsm, m_track, 125e3)
-    assert semi.force_limited < flat.force_limited and semi.lift_off > flat.lift_off
+    assert semi.force_limited < flat.force_limited and semi.lift_off < flat.lift_off
+    assert semi.lift_off == pytest.approx(flat.lift_off * (Q - 10e3) / Q, rel=1e-12)
 
 
 @pytest.mark.parametrize("kwargs, match", [
@@ -204,15 +208,18 @@ def test_assess_lists_every_criterion_with_value_limit_margin_verdict_and_source
     a = assessment.assess(10.0, 0.010, 300 * KMH, track_class=9, insulated_joint=True)
     names = [c.name for c in a.criteria]
     assert names[:4] == [assessment.WHEEL_FORCE, assessment.LIFT_OFF, assessment.ALLOWABLE, "EN 13848-5 D1 immediate action limit"]
-    assert len(names) == 4 + 3 + 1 and names[-1].startswith("Bane NOR")
+    # FRA's chords, and crosslevel for a dip in one rail (the default at a joint), the class speed
+    assert len(names) == 4 + 3 + 2 + 1 + 1 and names[-1].startswith("Bane NOR")
+    assert names[-2].startswith(assessment.CLASS_SPEED)
     for c in a.criteria:
         assert c.status in limits.CRITERION_STATUSES and c.source and c.applies_to
         assert c.margin == pytest.approx(c.limit - c.value, abs=1e-12)
         assert c.passes == (c.value <= c.limit)
     rows = a.table()
     assert all(r["label"] == limits.status_label(r["status"]) for r in rows)
-    assert all("check against the standard" in r["label"] for r in rows if r["status"] == "secondary")
-    assert {r["status"] for r in rows} == {"verified", "secondary", "model"}
+    assert all("check against the standard" in r["label"] for r in rows if r["status"] in ("secondary", "unsourced"))
+    assert {r["status"] for r in rows} == {"verified", "unsourced", "model"}
+    assert all(r["level"] for r in rows)
     # the numbers are the functions'
     Q, h, m_nsm, m_track = track_of(CS)
     limit = limits.wheel_force_limit(300 * KMH, Q)
@@ -222,12 +229,13 @@ def test_assess_lists_every_criterion_with_value_limit_margin_verdict_and_source
     assert a.allowable.governed_by == allowed.governed_by
     wheel = a.criterion(assessment.WHEEL_FORCE)
     assert wheel.value == pytest.approx(Q + 0.010 * allowed.increment_per_sagitta, rel=1e-12)
-    assert wheel.limit == limit.value and wheel.unit == "N" and wheel.status == "secondary"
+    assert wheel.limit == limit.value and wheel.unit == "N" and wheel.status == "unsourced"
     lift = a.criterion(assessment.LIFT_OFF)
     assert lift.limit == Q and lift.value == pytest.approx(Q * 0.010 / allowed.lift_off, rel=1e-12)
     assert lift.status == "model"
     d1 = a.criterion("EN 13848-5")
-    assert d1.value == pytest.approx(limits.d1_mean_to_peak(10.0, 0.010)) and d1.status == "secondary"
+    assert d1.value == pytest.approx(limits.d1_mean_to_peak(10.0, 0.010, convention="strictest"))
+    assert d1.status == "unsourced" and "railnb's reading of the filter" in d1.reading
     assert a.value("frequency ratio") == pytest.approx(10.0 / (300 * KMH * CS.natural_period))
 
 
@@ -245,7 +253,7 @@ def test_assess_flips_at_the_allowable_sagitta_and_at_lift_off():
         assert any("lifts off" in note for note in lifted.notes)
         assert not any("lifts off" in note for note in below.notes)
         assert below.criterion(assessment.ALLOWABLE).status == (
-            "secondary" if allowed.governed_by == "force limit" else "model")
+            "unsourced" if allowed.governed_by == "force limit" else "model")
 
 
 def test_assess_vehicle_replaces_the_cases_and_a_curve_adds_q_i():
@@ -258,7 +266,10 @@ def test_assess_vehicle_replaces_the_cases_and_a_curve_adds_q_i():
     assert curved.value("semi-static load") == pytest.approx(semi)
     assert curved.criterion(assessment.WHEEL_FORCE).value == pytest.approx(
         own.criterion(assessment.WHEEL_FORCE).value + semi, rel=1e-12)
-    assert curved.criterion(assessment.LIFT_OFF).limit == pytest.approx(TRAM.Q + semi)
+    # lift-off on the inner wheel, which has Q − Q_I to lose
+    assert curved.criterion(assessment.LIFT_OFF).limit == pytest.approx(TRAM.Q - semi)
+    assert curved.criterion(assessment.LIFT_OFF).wheel.startswith("inner wheel")
+    assert curved.criterion(assessment.WHEEL_FORCE).wheel.startswith("outer wheel")
 
 
 @pytest.mark.parametrize("kwargs, match", [
@@ -284,3 +295,167 @@ def test_assess_refuses_bad_input_naming_what_it_got_and_accepts(kwargs, match):
 def test_unknown_preset_names_what_is_accepted():
     with pytest.raises(ValueError, match=r"rail must be one of '49E1', '54E1', '60E1'; got 'UIC54'"):
         assessment.assess(10.0, 0.005, 50.0, presets.build_case(rail="UIC54"))
+
+
+# -- issue 23: the right wheel, the model that holds, the standards as written --------------------------
+
+TRAINSET = presets.build_case()  # the acceptability dashboard's default track and vehicle
+
+
+@pytest.mark.parametrize("cant, old, inner", [(0.10, 7.30, 5.28), (0.15, 7.80, 4.78)])
+def test_lift_off_is_checked_on_the_inner_wheel_in_a_curve(cant, old, inner):
+    # the issue's case: a tram, a 1 m dip at 80 km/h; railnb allowed the outer wheel's lift-off
+    V, curve = 80 * KMH, {**design.ILLUSTRATIVE_CURVE, "cant_deficiency": cant}
+    a = assessment.assess(1.0, 0.001, V, TRAM, curve=curve)
+    assert round(a.allowable.lift_off * 1e3, 2) == inner and a.allowable.governed_by == "lift-off"
+    semi = float(loads.semi_static_load(TRAM.Q, cant, 1.8, 1.5))
+    outer_lift = a.allowable.lift_off * (TRAM.Q + semi) / (TRAM.Q - semi)
+    assert round(outer_lift * 1e3, 2) == old  # what railnb allowed before: the outer wheel's
+    # cant deficiency now lowers the allowable dip: it never raises it
+    straight = assessment.assess(1.0, 0.001, V, TRAM).allowable
+    assert a.allowable.sagitta < straight.sagitta
+    assert not assessment.assess(1.0, 1.01 * a.allowable.lift_off, V, TRAM, curve=curve).acceptable
+
+
+def test_auto_uses_the_beam_model_where_the_paper_model_does_not_hold():
+    # the issue's case: the trainset at 300 km/h over a 1 m dip (n = 0.57)
+    V = 300 * KMH
+    paper = assessment.assess(1.0, 0.90e-3, V, TRAINSET, model="paper")
+    auto = assessment.assess(1.0, 0.90e-3, V, TRAINSET)
+    assert paper.acceptable and not auto.acceptable
+    assert paper.model == "paper" and auto.model == "beam"
+    assert "does not hold here" in paper.criterion(assessment.WHEEL_FORCE).model  # the caveat
+    assert "does not hold" in auto.criterion(assessment.WHEEL_FORCE).model and auto.notes[0].startswith("Forces from")
+    force = auto.criterion(assessment.WHEEL_FORCE)
+    assert 190e3 < force.value < 200e3 and force.limit == 170e3  # 196 kN against 170 kN
+    # the beam model's allowable sagitta: a root-find on the beam model, where its force is the limit
+    allowed = auto.allowable
+    assert allowed.model == "beam" and 0.66e-3 < allowed.sagitta < 0.72e-3 and allowed.governed_by == "force limit"
+    at = assessment._beam_passage(TRAINSET, TRAINSET.Q, TRAINSET.m_nsm, V, 1.0, allowed.force_limited)
+    assert max(at.peak, at.peak_filtered) == pytest.approx(170e3, rel=2e-3)
+    assert assessment.assess(1.0, 0.99 * allowed.sagitta, V, TRAINSET).acceptable
+    # where the paper's model holds, auto is the paper's model
+    long = assessment.assess(10.0, 0.005, V, TRAINSET)
+    assert long.model == "paper" and long.value("frequency ratio") >= assessment.PAPER_MODEL_FROM_N
+
+
+def test_the_border_of_auto_has_a_margin_over_the_map():
+    border = model_comparison.paper_model_border()
+    assert 1.25 * border.frequency_ratio <= assessment.PAPER_MODEL_FROM_N
+    # notebook 09's exercise 1: the locomotive's wheel at n = 1.51 is outside ±10 % after all
+    assert assessment.PAPER_MODEL_FROM_N > 1.51
+    with pytest.raises(ValueError, match=r"model must be one of \('auto', 'paper', 'beam'\).*got 'fem'"):
+        assessment.assess(10.0, 0.005, 50.0, model="fem")
+
+
+def test_the_beam_model_judges_lift_off_by_its_own_flight():
+    V = 300 * KMH
+    flying = assessment.assess(1.0, 3e-3, V, TRAINSET, model="beam")
+    lift = flying.criterion(assessment.LIFT_OFF)
+    assert not lift.passes and any("leaves the rail" in note for note in flying.notes)
+    assert flying.allowable.lift_off < 3e-3
+    assert not assessment._beam_passage(TRAINSET, TRAINSET.Q, TRAINSET.m_nsm, V, 1.0,
+                                        0.99 * flying.allowable.lift_off).lost
+    assert assessment._beam_passage(TRAINSET, TRAINSET.Q, TRAINSET.m_nsm, V, 1.0, flying.allowable.lift_off).lost
+
+
+def test_the_stricter_reading_of_en14363_is_compared_and_named():
+    # a damped track near n = 5: the 20 Hz low-pass overshoots the unfiltered peak
+    Q, h, m_nsm, m_track = track_of(CS)
+    V = 100 * KMH
+    lam = 5.0 * V * CS.natural_period
+    kwargs = dict(damping_ratio=0.2)
+    unfiltered = assessment.allowable_sagitta(lam, V, Q, h, m_nsm, m_track, 200e3, reading="unfiltered", **kwargs)
+    filtered = assessment.allowable_sagitta(lam, V, Q, h, m_nsm, m_track, 200e3, reading="filtered", **kwargs)
+    strictest = assessment.allowable_sagitta(lam, V, Q, h, m_nsm, m_track, 200e3, **kwargs)
+    assert filtered.force_limited < unfiltered.force_limited  # the low-passed peak is the higher here
+    assert strictest.force_limited == filtered.force_limited and strictest.reading == "filtered"
+    a = assessment.assess(lam, 0.01, V, damping_ratio=0.2)
+    force = a.criterion(assessment.WHEEL_FORCE)
+    assert "low-passed at 20 Hz" in force.reading and "stricter" in force.reading
+    # and where the unfiltered peak is the higher one (most places), that is compared
+    b = assessment.assess(10.0, 0.01, 300 * KMH)
+    assert b.allowable.reading == "unfiltered" and b.criterion(assessment.WHEEL_FORCE).reading.startswith(
+        "the unfiltered peak of the single event: the stricter")
+    with pytest.raises(ValueError, match=r"force_reading must be one of \('strictest', 'unfiltered', 'filtered'\)"):
+        assessment.assess(10.0, 0.01, 50.0, force_reading="peak")
+
+
+def test_the_low_pass_overshoot_stays_within_the_bound_a_speed_scan_relies_on():
+    worst = 0.0
+    for zeta in (0.0, 0.05, 0.2, 0.5):
+        for r in (0.4, 0.7, 1.0):
+            for c in (0.25, 0.5, 1.0):
+                n = np.geomspace(0.3, 60.0, 40)
+                top = shock_spectrum.force_spectrum(n, zeta, r).overall_max
+                low_passed = shock_spectrum.lowpassed_force_extremes(n, zeta, r, c)[0]
+                worst = max(worst, float(np.max(low_passed / top)))
+    assert 1.05 < worst < assessment.LOWPASS_OVERSHOOT
+
+
+def test_fra_as_its_text_reads_in_the_verdict():
+    # a dip in one rail (the default at a joint) is held to crosslevel
+    one = assessment.assess(40.0, 0.046, 60 * KMH, track_class=4, insulated_joint=True)
+    assert one.value("dip in") == "one rail"
+    assert not one.criterion("49 CFR 213.63 class 4, crosslevel on tangent").passes
+    both = assessment.assess(40.0, 0.046, 60 * KMH, track_class=4)
+    assert all(c.passes for c in both.criteria if c.name.startswith("49 CFR 213.63"))
+    # the curve's cant deficiency above 5 in: 213.63(b)'s 1 in on the 62-ft chord of class 5
+    curve = {**design.ILLUSTRATIVE_CURVE, "cant_deficiency": 0.14}
+    high = assessment.assess(10.0, 0.028, 120 * KMH, track_class=5, curve=curve)
+    assert high.criterion("49 CFR 213.63 class 5, 62 ft chord").limit == pytest.approx(0.0254)
+    # the class's maximum speed: freight at 100 km/h on class 4 (60 mph) fails
+    freight = assessment.assess(5.0, 0.002, 100 * KMH, presets.build_case(vehicle="22.5 t freight wagon"),
+                                track_class=4, traffic="freight")
+    speed = freight.criterion(assessment.CLASS_SPEED)
+    assert not speed.passes and speed.limit == pytest.approx(60 * 0.44704) and freight.failing == (speed.name,)
+
+
+def test_every_criterion_has_its_own_allowable_sagitta_and_the_utilisation_is_the_largest():
+    for alpha in (0.012, 0.03):
+        a = assessment.assess(20.0, alpha, 160 * KMH, track_class=6)
+        for c in a.criteria:
+            if np.isfinite(c.allowable_sagitta):
+                at = assessment.assess(20.0, c.allowable_sagitta * (1 + 1e-6), 160 * KMH, track_class=6)
+                assert not at.criterion(c.name).passes
+        governing = a.governing
+        assert a.utilisation == pytest.approx(alpha / governing.allowable_sagitta)
+        assert (a.utilisation <= 1) == a.acceptable
+    # a speed above the class's is no matter of the dip's depth: it fails the verdict, not the utilisation
+    fast = assessment.assess(20.0, 0.012, 250 * KMH, track_class=6)
+    assert fast.utilisation < 1 and fast.failing == (fast.criterion(assessment.CLASS_SPEED).name,)
+
+
+def test_allowable_speed_is_the_speed_up_to_which_every_criterion_passes():
+    s = assessment.allowable_speed(5.0, 0.012)
+    assert s.governed_by == assessment._DYNAMICS
+    assert assessment.assess(5.0, 0.012, s.speed).acceptable
+    assert not assessment.assess(5.0, 0.012, s.speed + 0.2 * KMH).acceptable
+    grid = np.arange(5.0, s.speed / KMH, 7.0) * KMH
+    assert all(assessment.assess(5.0, 0.012, v).acceptable for v in grid)
+    # the assessment carries it
+    assert assessment.assess(5.0, 0.012, 200 * KMH).allowable_speed.speed == s.speed
+
+
+def test_allowable_speed_of_the_geometry_bands_and_fra_reclassification():
+    # D1: 12 mm at 20 m (strictest reading) fails 230-300 km/h's 16 mm? its band's top
+    lam, alpha = 20.0, 0.045
+    d1 = float(limits.d1_mean_to_peak(lam, alpha, convention="strictest"))
+    s = assessment.allowable_speed(lam, alpha)
+    expected = max((r.speed_band[1] for r in limits.LIMITS if r.rule == "EN 13848-5" and r.value >= d1), default=0.0)
+    assert s.limits[limits.D1_CRITERION] == pytest.approx(expected)
+    # FRA: reclassified to the highest class whose limits the dip meets (213.9(b))
+    f = assessment.allowable_speed(40.0, 0.046, track_class=4, rails="one")
+    assert limits.highest_fra_class(40.0, 0.046, 4, rails="one") == 2
+    assert f.speed == pytest.approx(limits.fra_class_speed(2).value) and "213.9(b)" in f.governed_by
+    assert any("reclassified from class 4 to class 2" in note for note in f.notes)
+
+
+def test_allowable_speed_reports_a_window_above_it_not_offers_it():
+    # a 3 m dip of 4 mm on the trainset's track: the force fails near 250 km/h and passes again
+    # a little faster, where the beam model takes over
+    s = assessment.allowable_speed(3.0, 0.004, TRAINSET)
+    assert s.windows and all(a > s.speed for a, _ in s.windows)
+    assert any("pass again" in note for note in s.notes)
+    a, b = s.windows[0]
+    assert assessment.assess(3.0, 0.004, 0.5 * (a + b), TRAINSET).acceptable
