@@ -34,20 +34,31 @@ EQUATIONS = (
      "the paper, Section 4 (railnb.track.natural_period)"),
     ("force scale", "F₀ = α m_NSM ω_n² = α h_TRACK m_NSM/M,  M = m_NSM + m_TRACK",
      "railnb.defect (the paper's Eq. 10 in forces)"),
-    ("wheel–rail contact force", "P/F₀ = (m_NSM/M)(y + ζ y′/(π n)) − (m_TRACK/M) c(μ)/(2 n²),  c = cos 2πμ on the "
-     "dip, 0 after it", "railnb.defect.contact_force; y the damped passage, on the dip and after it"),
+    ("wheel–rail contact force, the paper's model", "P/F₀ = (m_NSM/M)(y + ζ y′/(π n)) − (m_TRACK/M) c(μ)/(2 n²),  "
+     "c = cos 2πμ on the dip, 0 after it", "railnb.defect.contact_force; y the damped passage, on the dip and after it"),
     ("extremes over the whole passage", "P_max = F₀ max_μ≥0 P/F₀,  P_min = F₀ min_μ≥0 P/F₀",
      "railnb.shock_spectrum.force_spectrum (overall_max, overall_min)"),
-    ("semi-static load in a curve", "Q_I = (2 I h_CG/e²) Q", "the paper, Section 2 (railnb.loads.semi_static_load)"),
-    ("wheel-force criterion", "Q + Q_I + P_max ≤ Q_max,lim = min(90 kN + Q, Q_cap(V))",
-     "EN 14363 / UIC 518 (secondary; railnb.limits.wheel_force_limit)"),
-    ("lift-off criterion", "Q + Q_I + P_min ≥ 0", "railnb's model: the wheel keeps contact"),
+    ("wheel–rail contact force, the beam model", "m_w ü_w = Q − P,  P = C_H δ^{3/2} (δ > 0), 0 in the air; the rail "
+     "on discrete sleepers", "railnb.interaction.run, where n < 2 (railnb.assessment.PAPER_MODEL_FROM_N)"),
+    ("EN 14363's reading of the force", "the larger of the unfiltered peak and the force low-passed at 20 Hz "
+     "(Butterworth order 4, forward and backward)", "railnb.shock_spectrum.lowpassed_force_extremes (railnb's reading)"),
+    ("semi-static load in a curve", "Q_I = (2 I h_CG/e²) Q: outer wheel Q + Q_I, inner wheel Q − Q_I",
+     "the paper, Section 2 (railnb.loads.semi_static_load)"),
+    ("wheel-force criterion, outer wheel", "Q + Q_I + P_max ≤ Q_max,lim = min(90 kN + Q, Q_cap(V))",
+     "EN 14363 / UIC 518 (unsourced; railnb.limits.wheel_force_limit)"),
+    ("lift-off criterion, inner wheel", "Q − Q_I + P_min > 0", "railnb's model: the wheel keeps contact"),
     ("allowable sagitta", "α_allow = min(α_F, α_lift),  α_F = (Q_max,lim − Q − Q_I)/(m_NSM ω_n² max P/F₀),  "
-     "α_lift = (Q + Q_I)/(m_NSM ω_n² |min P/F₀|)", "railnb.assessment.allowable_sagitta"),
-    ("longitudinal level in band D1", "D1 = max_x |η_f(x)|,  η_f the dip through a zero-phase Butterworth "
-     "band-pass 3–25 m (order 4 per edge)", "EN 13848-1/-5 (secondary; railnb.limits.band_mean_to_peak)"),
+     "α_lift = (Q − Q_I)/(m_NSM ω_n² |min P/F₀|); the beam model: root-finds on its runs",
+     "railnb.assessment.allowable_sagitta"),
+    ("longitudinal level in band D1", "D1 = max_x |η_f(x)|,  η_f the dip through a 3–25 m band-pass: the strictest of "
+     "28 readings (Butterworth orders 2–8, −3/−6 dB at the edges, zero phase or causal)",
+     "EN 13848-1/-5 (unsourced; railnb.limits.strictest_band_value)"),
     ("chord mid-ordinate", "max_x |m| = α (λ ≤ L_c),  (α/2)(1 − cos πL_c/λ) (λ > L_c)",
      "49 CFR 213.63/213.331, Bane NOR 1 m base (railnb.limits.chord_midordinate)"),
+    ("crosslevel of a dip in one rail", "α on tangent;  within a base L: α (λ ≤ 2L), α sin(πL/λ) (λ > 2L)",
+     "49 CFR 213.63/213.331 (railnb.limits.crosslevel_difference)"),
+    ("allowable speed", "the highest V such that every criterion passes at every speed up to V; FRA: the class "
+     "speed of the highest class whose limits the dip meets (213.9(b))", "railnb.assessment.allowable_speed"),
 )
 
 _CSS = """
@@ -144,17 +155,31 @@ def verdict_table_html(assessment, compact=False) -> str:
         rows.append(
             "<tr>"
             f"<td style='{_TD}'>{html.escape(row['criterion'])}<br>"
-            f"<span style='{_SMALL}'>{html.escape(row['quantity'])}</span></td>"
+            f"<span style='{_SMALL}'>{html.escape(row['quantity'])}{_on(row)}</span></td>"
             + _cell(row["value"], row["unit"]) + _cell(row["limit"], row["unit"]) + _cell(row["margin"], row["unit"])
             + f"<td style='{_TD};{_VERDICT[verdict]}'>{verdict}</td>"
-            f"<td style='{_TD}'><span style='{_LABEL}'>{html.escape(row['label'])}</span></td>"
-            f"<td style='{_TD};{_SMALL}'>{html.escape(row['source'])}<br><i>{html.escape(row['applies_to'])}</i></td>"
+            f"<td style='{_TD}'><span style='{_LABEL}'>{html.escape(_label(row))}</span></td>"
+            f"<td style='{_TD};{_SMALL}'>{html.escape(row['source'])}<br><i>{html.escape(row['applies_to'])}</i>"
+            f"<br>level: {html.escape(row['level'])}</td>"
             "</tr>"
         )
     head = "".join(f"<th style='{_TH}'>{h}</th>" for h in
-                   ("criterion", "value", "limit", "margin", "verdict", "status", "source, applies to"))
+                   ("criterion", "value", "limit", "margin", "verdict", "status", "source, applies to, level"))
     return (f"<table class='railnb-verdicts' style='border-collapse:collapse'><tr>{head}</tr>"
             f"{''.join(rows)}</table>")
+
+
+def _on(row) -> str:
+    """What a criterion was judged on, in words: the wheel, the model (its reason in the notes)."""
+    parts = [row["wheel"]] if row["wheel"] else []
+    if row["model"]:
+        parts.append(row["model"].split(":")[0].split(" — ")[0].split(", as asked")[0])
+    return "".join(f"; {html.escape(p)}" for p in parts)
+
+
+def _label(row) -> str:
+    """The status's label, with railnb's reading where it has one."""
+    return row["label"] + (f"; {row['reading']}" if row["reading"] else "")
 
 
 def _compact_table(assessment) -> str:
@@ -170,12 +195,23 @@ def _compact_table(assessment) -> str:
             f"<td style='{nowrap}'><span style='{_LABEL}'>{html.escape(row['status'])}</span></td>"
             "</tr>"
         )
-        notes.append(f"<li>{html.escape(row['quantity'])}; <span style='{_LABEL}'>{html.escape(row['label'])}</span>; "
-                     f"{html.escape(row['source'])}; <i>{html.escape(row['applies_to'])}</i></li>")
+        notes.append(f"<li>{html.escape(row['quantity'])}{_on(row)}; <span style='{_LABEL}'>{html.escape(_label(row))}"
+                     f"</span>; {html.escape(row['source'])}; <i>{html.escape(row['applies_to'])}</i>; level: "
+                     f"{html.escape(row['level'])}</li>")
     head = "".join(f"<th style='{_TH};white-space:nowrap'>{h}</th>" for h in
                    ("", "criterion", "value", "limit", "margin", "verdict", "status"))
     return (f"<table class='railnb-verdicts' style='border-collapse:collapse'><tr>{head}</tr>"
             f"{''.join(rows)}</table><ol style='{_SMALL};margin:0.3em 0;padding-left:1.6em'>{''.join(notes)}</ol>")
+
+
+def _speed_paragraph(speed) -> str:
+    """The allowable speed, in words (None: the assessment was made by hand)."""
+    if speed is None:
+        return "<p>Allowable speed: not computed (the assessment was not made by railnb.assessment.assess).</p>"
+    return (f"<p>Allowable speed for this dip: <b>{_number(speed.speed, 'm/s')[0]} km/h</b>, set by "
+            f"<b>{html.escape(speed.governed_by)}</b> (the speed up to which every criterion passes at every speed; "
+            f"searched every {_number(speed.resolution[0], 'm/s')[0]} km/h where the paper's model holds, every "
+            f"{_number(speed.resolution[1], 'm/s')[0]} km/h where the beam model is run).</p>")
 
 
 def _figure_png(figure) -> str:
@@ -208,8 +244,10 @@ def calculation_note(assessment, path=None, *, figure=None, title="Is this defec
     >>> from railnb import limits
     >>> from railnb.assessment import assess
     >>> page = calculation_note(assess(10.0, 0.010, 300 / 3.6, track_class=9))
-    >>> "railnb 0.1.0" in page, "49 CFR 213.331" in page, "secondary: check against the standard" in page
+    >>> "railnb 0.1.0" in page, "49 CFR 213.331" in page, "unsourced: railnb&#x27;s notes only" in page
     (True, True, True)
+    >>> "Allowable speed for this dip" in page, "outer wheel" in page
+    (True, True)
     """
     if not isinstance(assessment, Assessment):
         raise ValueError("assessment must be what railnb.assessment.assess returns (an Assessment); "
@@ -230,6 +268,8 @@ def calculation_note(assessment, path=None, *, figure=None, title="Is this defec
                       f"<td class='small'>{esc(source)}</td></tr>" for (source, status), name in seen.items())
     notes = "".join(f"<li>{esc(note)}</li>" for note in assessment.notes)
     allowed = assessment.allowable
+    speed = assessment.allowable_speed if assessment.request else None
+    speed_notes = "".join(f"<li>{esc(note)}</li>" for note in (speed.notes if speed else ()))
     # The headline's value carries the status of its criterion (it rests on EN 14363's limit: secondary).
     governing = next(c.status for c in assessment.criteria if c.name == ALLOWABLE)
     picture = (f"<h2>Chart</h2><img alt='allowable sagitta against wavelength' "
@@ -243,8 +283,12 @@ def calculation_note(assessment, path=None, *, figure=None, title="Is this defec
 (the paper "Railway Vehicle Modelling on an Isolated Track Defect of a Cosine Form" and beyond it). {esc(now)}.</p>
 <p>{verdict}</p>
 <p>Allowable sagitta at this wavelength and speed: <b>{_number(allowed.sagitta, 'm')[0]} mm</b>, governed by
-<b>{esc(allowed.governed_by)}</b> <span class='label'>({esc(limits.status_label(governing))})</span> (contact force
-reaches the limit at {_number(allowed.force_limited, 'm')[0]} mm; the wheel lifts off at {_number(allowed.lift_off, 'm')[0]} mm).</p>
+<b>{esc(allowed.governed_by)}</b> <span class='label'>({esc(limits.status_label(governing))})</span> (the contact force
+of the outer wheel reaches the limit at {_number(allowed.force_limited, 'm')[0]} mm; the inner wheel lifts off at
+{_number(allowed.lift_off, 'm')[0]} mm), by {esc(assessment.model_text)}. Of every criterion, the one with the least
+headroom on the sagitta axis is <b>{esc(assessment.governing.name)}</b>, at {_number(assessment.governing.allowable_sagitta, 'm')[0]} mm
+(this dip: {_number(assessment.value('sagitta'), 'm')[0]} mm, utilisation {assessment.utilisation:.3g}).</p>
+{_speed_paragraph(speed)}
 <h2>Results</h2>
 {verdict_table_html(assessment)}
 <h2>Inputs</h2>
@@ -252,11 +296,14 @@ reaches the limit at {_number(allowed.force_limited, 'm')[0]} mm; the wheel lift
 <h2>Equations used</h2>
 <table><tr><th>what</th><th>equation</th><th>from</th></tr>{equations}</table>
 <h2>Limits: source and status</h2>
-<p class="small">Verified: read in a public copy of the rule. Secondary: as reproduced in secondary sources, not
-read in the standard itself — check against the standard. Model: a bound of railnb's model, not a standard.</p>
+<p class="small">Verified: read in a public copy of the rule. Secondary: read in a named secondary source, not in the
+standard itself — check against the standard. Unsourced: railnb's notes only, no source found — check against the
+standard. Illustrative: a typical value, not a standard's. Model: a bound of railnb's model, not a standard. Each rule
+limits at its own level: passing is "below FRA's minimum safety standard, EN 13848-5's immediate action limit, Bane
+NOR's maintenance limit", not "needs no maintenance".</p>
 <table><tr><th>criterion</th><th>status</th><th>source</th></tr>{sources}</table>
 <h2>Notes</h2>
-<ul>{notes}</ul>
+<ul>{notes}{speed_notes}</ul>
 {picture}
 <p class="small">Computed by railnb {esc(__version__)} with numpy {esc(np.__version__)} and scipy
 {esc(scipy.__version__)}. SI inside; shown in kN, mm, km/h. Symbols as in railnb's docs/glossary.md.</p>

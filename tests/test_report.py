@@ -23,7 +23,7 @@ def test_verdict_table_shows_every_criterion_in_engineering_units_with_its_label
     assert len(rows) == 1 + len(assessment.criteria)
     for row, c in zip(rows[1:], assessment.criteria):
         assert html.escape(c.name) in row and html.escape(limits.status_label(c.status)) in row
-        scale, unit = (1e-3, "kN") if c.unit == "N" else (1e3, "mm")
+        scale, unit = {"N": (1e-3, "kN"), "m": (1e3, "mm"), "m/s": (3.6, "km/h")}[c.unit]
         for number in (c.value, c.limit, c.margin):
             assert f"{number * scale:.4g}\u2009{unit}" in row
         assert (">pass<" in row) == bool(c.passes) and (">fail<" in row) != bool(c.passes)
@@ -54,11 +54,11 @@ def test_calculation_note_has_inputs_equations_sources_results_and_the_version(a
 
 
 def test_the_headline_allowable_sagitta_carries_its_status_label(assessment):
-    """The headline's value rests on EN 14363's limit (secondary): its label stands beside it."""
+    """The headline's value rests on EN 14363's limit (unsourced): its label stands beside it."""
     page = report.calculation_note(assessment)
     headline = re.search(r"<p>Allowable sagitta at this wavelength and speed:(.*?)</p>", page, flags=re.S).group(1)
     (criterion,) = [c for c in assessment.criteria if c.name == ALLOWABLE]
-    assert criterion.status == "secondary"
+    assert criterion.status == "unsourced"
     assert html.escape(assessment.allowable.governed_by) in headline
     assert html.escape(limits.status_label(criterion.status)) in headline
 
@@ -86,5 +86,7 @@ def test_compact_table_never_wraps_its_cells_and_keeps_every_label():
     assert page.count("<li>") == len(rows)  # one line per criterion under the table
     for row in rows:
         assert html.escape(row["criterion"]) in page and html.escape(row["source"]) in page
-    secondary = sum(row["status"] == "secondary" for row in rows)
-    assert secondary and page.count("secondary: check against the standard") == secondary
+    for status in ("secondary", "unsourced"):
+        count = sum(row["status"] == status for row in rows)
+        assert page.count(html.escape(limits.status_label(status))) == count
+    assert sum(row["status"] == "unsourced" for row in rows) >= 3  # EN 14363's limit, the allowable sagitta, D1
