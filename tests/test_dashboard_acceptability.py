@@ -1,5 +1,6 @@
 """The acceptability dashboard, headless: the chart's lines and the verdict table are the physics."""
 
+import asyncio
 from types import SimpleNamespace
 
 import matplotlib.pyplot as plt
@@ -58,11 +59,13 @@ def test_chart_lines_are_the_allowable_sagitta_and_the_geometry_limits(dash, val
         assert lam.size > 50 and lam.min() < CHART_WAVELENGTH[0] * 1.05 and lam.max() > CHART_WAVELENGTH[1] / 1.05
         V = kmh * KMH
         exact = assessment.allowable_sagitta(lam, V, case.Q, case.h_track, case.m_nsm, case.m_track,
-                                         limits.wheel_force_limit(V, case.Q), semi, v["damping_ratio"])
+                                             limits.wheel_force_limit(V, case.Q), semi, v["damping_ratio"],
+                                             reading="unfiltered")
         np.testing.assert_allclose(alpha_mm, exact.sagitta * 1e3, rtol=1e-9)
     lam, lift_mm = (np.asarray(a) for a in dash.lift_line.get_data())
+    # the inner wheel's: Q − Q_I to lose
     exact = design.contact_loss_sagitta(v["speed"] * KMH, lam, case.Q, case.h_track, case.m_nsm, case.m_track,
-                                        v["damping_ratio"], semi)
+                                        v["damping_ratio"], -semi)
     np.testing.assert_allclose(lift_mm, exact * 1e3, rtol=1e-9)
     grid = dash.geometry_wavelength
     en = limits.en13848_allowable_sagitta(grid, v["speed"] * KMH).value
@@ -70,7 +73,9 @@ def test_chart_lines_are_the_allowable_sagitta_and_the_geometry_limits(dash, val
     fra = dash.fra_line.get_ydata()
     if v["track_class"] != "none":
         assert dash.track_class() == int(v["track_class"][-1])
-        np.testing.assert_allclose(fra, limits.fra_allowable_sagitta(grid, dash.track_class()).value * 1e3, rtol=1e-12)
+        expected = limits.fra_allowable_sagitta(grid, dash.track_class(), rails=dash.rails(), curved=curve is not None,
+                                                cant_deficiency=0.0 if curve is None else curve["cant_deficiency"])
+        np.testing.assert_allclose(fra, expected.value * 1e3, rtol=1e-12)
     else:
         assert len(fra) == 0
     bane = dash.bane_line.get_ydata()
@@ -133,6 +138,9 @@ def test_every_control_changes_the_chart_or_the_verdict(dash):
         return lines, dash.verdicts.value, dash.readout.value
 
     for name, control in dash.controls.items():
+        if control.disabled:  # does nothing here, and says why
+            assert control.tooltip, name
+            continue
         before = state()
         original = control.value
         if hasattr(control, "options"):
@@ -189,7 +197,7 @@ def test_calculation_note_from_the_function_and_the_button(dash, tmp_path):
     [(content, [data])] = sent
     assert content == {"type": "download", "name": "calculation_note.html", "mime": "text/html"}
     downloaded = bytes(data).decode("utf-8")
-    assert "Equations used" in downloaded and "secondary: check against the standard" in downloaded
+    assert "Equations used" in downloaded and "unsourced: railnb" in downloaded
 
 
 def test_widget_holds_the_controls_the_figure_the_verdicts_and_the_note(dash):
@@ -222,12 +230,15 @@ def test_export_table_round_trips_and_names_its_units(dash, tmp_path):
 def test_secondary_limits_carry_their_label_in_the_legend(dash):
     (legend,) = dash.fig.legends
     labels = [t.get_text() for t in legend.get_texts()]
-    assert any("EN 13848-5" in t and "secondary: check against the standard" in t for t in labels)
-    assert any(t.startswith("allowable at the line speed") and "secondary: check against the standard" in t
+    unsourced = limits.status_label("unsourced")
+    assert any("EN 13848-5" in t and unsourced in t and "strictest reading" in t for t in labels)
+    assert any(t.startswith("allowable at the line speed") and unsourced in t and "outer wheel" in t
                for t in labels)
+    assert any(t.startswith("inner wheel lifts off") for t in labels)
+    assert any("the paper's model does not hold" in t for t in labels)
     # the thin lines rest on EN 14363 as well: the first of them says so, for all
     thin = [t for t in labels if t.startswith("allowable, V =")]
-    assert len(thin) == len(CHART_SPEEDS_KMH) and thin[0].endswith("(EN 14363, secondary)")
+    assert len(thin) == len(CHART_SPEEDS_KMH) and thin[0].endswith("(EN 14363, unsourced)")
     assert any("FRA" in t and "(verified)" in t for t in labels)
 
 
@@ -243,3 +254,59 @@ def test_sliders_are_bounded_with_units_and_start_on_the_case():
         assert d.track_class() is None and d.values()["track_class"] == "none" and not d.insulated_joint()
     finally:
         plt.close(d.fig)
+
+
+# -- issue 23: the model that holds, computed when the sliders rest; the controls that matter ------
+
+
+def test_where_the_paper_model_does_not_hold_the_verdict_is_provisional_until_the_beam_model_s(dash):
+    # the issue's case: the trainset at 300 km/h over a 1 m dip of 0.9 mm (n = 0.57)
+    dash.set(speed=300.0, wavelength=1.0, sagitta=0.9, track_class="none")
+    assert dash.provisional and dash.assessment.model == "paper" and dash.assessment.acceptable
+    assert "provisional" in dash.verdicts.value and dash.verdict_state == "stale"
+    assert "computing" in dash.readout_rows()["model of the forces"]
+    # the shaded region: where n < 2 at the line speed
+    border = assessment.PAPER_MODEL_FROM_N * 300 * KMH * dash.case().natural_period
+    assert dash.beam_region.get_width() == pytest.approx(border - CHART_WAVELENGTH[0], rel=1e-12)
+    result = dash.compute_verdict()
+    assert dash.verdict_is_current() and dash.verdict_state == "current" and not dash.provisional
+    assert dash.assessment is result.assessment and dash.assessment.model == "beam"
+    assert not dash.assessment.acceptable and "not acceptable" in dash.verdicts.value
+    full = dash.assess()  # model="auto", in this process
+    assert [c.value for c in dash.assessment.criteria] == pytest.approx([c.value for c in full.criteria], rel=1e-9)
+    assert dash.allowed_marker.get_ydata()[0] == pytest.approx(full.allowable.sagitta * 1e3)
+    assert dash.readout_rows()["allowable speed"].endswith(")") and "km/h" in dash.readout_rows()["allowable speed"]
+    assert result.speed.speed == pytest.approx(full.allowable_speed.speed)
+    dash.set(sagitta=1.0)  # moved on: the slow part is out of date again
+    assert not dash.verdict_is_current() and dash.provisional
+    restore(dash)
+
+
+def test_controls_that_do_nothing_here_are_disabled_and_say_why(dash):
+    dash.set(track_class="none")
+    assert dash.controls["traffic"].disabled and dash.controls["rails"].disabled
+    assert "no FRA class" in dash.controls["traffic"].tooltip
+    dash.set(track_class="class 7")
+    assert dash.controls["traffic"].disabled and "213.307" in dash.controls["traffic"].tooltip
+    assert not dash.controls["rails"].disabled
+    dash.set(track_class="class 4")
+    assert not dash.controls["traffic"].disabled
+    restore(dash)
+
+
+def test_on_an_event_loop_the_slow_verdict_waits_for_the_release_and_runs_in_the_workers():
+    async def scenario():
+        d = AcceptabilityDashboard(track_class=None)
+        d.background.delay = 0.05
+        try:
+            for sagitta in (0.8, 0.85, 0.9):
+                d.set(speed=300.0, wavelength=1.0, sagitta=sagitta)
+            assert d.verdict_state == "waiting" and d.provisional
+            await d.background.settled(timeout=180.0)
+            assert d.verdict_is_current() and d.verdict_state == "current" and "up to date" in d.status_line.value
+            assert d.assessment.model == "beam" and not d.assessment.acceptable
+            assert d.verdict.assessment.value("sagitta") == pytest.approx(0.9e-3)
+        finally:
+            plt.close(d.fig)
+
+    asyncio.run(scenario())

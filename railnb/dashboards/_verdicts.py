@@ -1,0 +1,41 @@
+"""The acceptability dashboard's verdict, computed where it runs: here or in a worker process.
+
+The verdict of :func:`railnb.assessment.assess` with ``model="auto"`` runs the beam model on
+discrete sleepers wherever the paper's model does not hold (seconds), and the speed up to which
+the dip is acceptable (:func:`railnb.assessment.allowable_speed`) searches the whole speed range:
+both are computed when the sliders rest (:mod:`._background`), from plain data — the preset
+names of the case, the dip, the speed and the options — that a worker process can receive.
+
+This module imports no plotting or widget library: a worker starts in about the time
+``import railnb.assessment`` takes.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+from typing import NamedTuple
+
+from .. import assessment, presets
+
+__all__ = ["Verdict", "verdict"]
+
+
+class Verdict(NamedTuple):
+    """The verdict on the dashboard's dip, and the speed it allows."""
+
+    #: The assessment (``model="auto"``), without the inputs a worker cannot send back.
+    assessment: assessment.Assessment
+    #: The speed up to which the dip is acceptable.
+    speed: assessment.AllowableSpeed
+
+
+def verdict(choices, wavelength, sagitta, speed, options):
+    """The verdict at one setting: ``choices`` the (kind, preset name) pairs of
+    :func:`railnb.presets.build_case`, the dip [m], the line speed [m/s], ``options`` the
+    keywords of :func:`railnb.assessment.assess` as (name, value) pairs."""
+    case = presets.build_case(**dict(choices))
+    options = dict(options)
+    if options.get("curve") is not None:
+        options["curve"] = dict(options["curve"])
+    a = assessment.assess(wavelength, sagitta, speed, case, **options)
+    return Verdict(dataclasses.replace(a, request={}), a.allowable_speed)
