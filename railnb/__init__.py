@@ -1,7 +1,7 @@
 """railnb: the dynamic load of a railway wheel on an isolated cosine track defect.
 
 A small physics core for the paper "Railway Vehicle Modelling on an Isolated Track
-Defect of a Cosine Form" (``shared/paper/``). SI units inside; every public function
+Defect of a Cosine Form" (the paper itself is not part of this repository). SI units inside; every public function
 is one equation of the paper.
 
 Modules, in the paper's order:

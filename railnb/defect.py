@@ -55,7 +55,7 @@ Undamped, F/F₀ is y itself: Table 1 is the peak of the force into the track.
 References
 ----------
 .. [1] "Railway Vehicle Modelling on an Isolated Track Defect of a Cosine Form",
-   ``shared/paper/``, Eq. (10), (13) and Table 1.
+   the paper railnb is built from (not part of this repository), Eq. (10), (13) and Table 1.
 """
 
 from __future__ import annotations
@@ -173,14 +173,15 @@ def response_slope(mu, n):
 
 
 def acceleration_factor(mu, n):
-    """The bracket of Eq. (13): the wheel's acceleration per unit ω₁² and sagitta.
+    """The bracket of Eq. (13): the track's acceleration under the wheel per unit ω₁² and sagitta.
 
     .. math:: f(\\mu, n) = \\frac{1}{2}\\,\\frac{1}{1 - n^2}
               \\left[\\cos 2\\pi\\mu - n^2 \\cos 2\\pi n\\mu\\right]
               = y(\\mu, n) + \\tfrac{1}{2}\\cos 2\\pi n\\mu
 
     so that (m_NSM + m_TRACK)/m_NSM · z''/α = −ω₁² f, with ω₁ = 2π/T₁ = 2π/(n T_n);
-    in units of g, Eq. (13) divides by g.
+    in units of g, Eq. (13) divides by g. z is the track deflection under the wheel, so z''
+    is the track's acceleration; the wheel's is z'' + η'' (:func:`railnb.dynamics.wheel_acceleration`).
 
     Parameters
     ----------
@@ -259,8 +260,8 @@ def peak_acceleration_factor(n):
     .. math:: |f|_{max}(n) = \\max_{0 \\le \\mu \\le 1}
               \\left|\\frac{1}{2}\\,\\frac{\\cos 2\\pi\\mu - n^2 \\cos 2\\pi n\\mu}{1 - n^2}\\right|
 
-    so that the largest wheel acceleration on the defect is
-    α · m_NSM/(m_NSM + m_TRACK) · ω₁² · |f|_max.
+    so that the largest acceleration of the track under the wheel (of the track deflection z,
+    not of the wheel, z + η) on the defect is α · m_NSM/(m_NSM + m_TRACK) · ω₁² · |f|_max.
 
     Parameters
     ----------

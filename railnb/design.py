@@ -49,7 +49,7 @@ Measured against the exact values (``tests/test_design.py``): absolute error bel
 References
 ----------
 .. [1] "Railway Vehicle Modelling on an Isolated Track Defect of a Cosine Form",
-   ``shared/paper/``, Section 2 (Eq. 2, Q_I), Section 4 (Eq. 8), Section 5 (Table 1).
+   the paper railnb is built from (not part of this repository), Section 2 (Eq. 2, Q_I), Section 4 (Eq. 8), Section 5 (Table 1).
 """
 
 from __future__ import annotations

@@ -33,7 +33,7 @@ For the whole passage, with damping and the ringing after the defect, see
 References
 ----------
 .. [1] "Railway Vehicle Modelling on an Isolated Track Defect of a Cosine Form",
-   ``shared/paper/``, Eq. (9)–(13).
+   the paper railnb is built from (not part of this repository), Eq. (9)–(13).
 """
 
 from __future__ import annotations

@@ -58,14 +58,16 @@ of the Zimmermann beam, for which waves that run round the ring come back to the
 References
 ----------
 .. [1] "Railway Vehicle Modelling on an Isolated Track Defect of a Cosine Form",
-   ``shared/paper/``, Eq. (3) and (8).
+   the paper railnb is built from (not part of this repository), Eq. (3) and (8).
 .. [2] K. L. Knothe, S. L. Grassie, "Modelling of railway track and vehicle/track
    interaction at high frequencies", Vehicle System Dynamics 22 (1993) 209–262
-   (not read; the standard formulation above is quoted from ``shared/TRACK_MODELS.md``).
+   (not read; the standard formulation above is the one the peers code: ROSE, STEM, railFE).
 .. [3] H. H. Jenkins et al., "The effect of track and vehicle parameters on wheel/rail
    vertical dynamic forces", Railway Engineering Journal 3 (1974) 2–16 (not read).
-.. [4] J. J. Kalker/Hertz: C_H ≈ 9.4e10 N/m^1.5 for a 0.46 m wheel on UIC60,
-   ``shared/TRACK_MODELS.md`` §3.
+.. [4] Hertz: C_H ≈ 9.4e10 N/m^1.5 for a 0.46 m wheel on UIC60, a value common in the
+   literature (railnb's notes; not checked against a primary source), which linearised at
+   Q = 112.5 kN gives k_H ≈ 1.5 GN/m; C. Esveld, *Modern Railway Track*, 2nd ed., 2001, quotes
+   1.4 GN/m (not read for this).
 .. [5] Model parameters of a ballasted track, Mathematical Problems in Engineering
    2017, article 5872419, Table 1 (read): pad 225 kN/mm with loss factor 0.25, half
    sleeper 170 kg, ballast 20 kN/mm per half sleeper with loss factor 1.

@@ -40,7 +40,7 @@ exposes ``k``).
 References
 ----------
 .. [1] "Railway Vehicle Modelling on an Isolated Track Defect of a Cosine Form",
-   ``shared/paper/``, abstract and Sections 3–4.
+   the paper railnb is built from (not part of this repository), abstract and Sections 3–4.
 .. [2] A. Hamid, K. Rasmussen, M. Baluja, T.-L. Yang, "Analytical descriptions of
    track geometry variations", FRA report (abstract read at fra.dot.gov eLib L16793;
    the report itself not read).

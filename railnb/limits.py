@@ -163,6 +163,9 @@ __all__ = [
     "fra_surface_limits",
     "fra_limits",
     "fra_class_speed",
+    "fra_quantity",
+    "highest_fra_class",
+    "curve_cant_deficiency",
     "en13848_d1_limit",
     "wheel_force_limit",
     "bane_nor_joint_dip_limit",
@@ -852,6 +855,41 @@ def fra_class_speed(track_class, traffic="passenger"):
     return _as_limit_value(row)
 
 
+def highest_fra_class(wavelength, sagitta, up_to, *, rails="both", curved=False, cant_deficiency=0.0):
+    """The highest FRA class, up to ``up_to``, whose surface limits a dip meets: the class the
+    segment is reclassified to (49 CFR 213.9(b), 213.307(b)); None if not even class 1's.
+
+    Parameters
+    ----------
+    wavelength, sagitta : float
+        The dip. [m]
+    up_to : int
+        The track's class, 1–9.
+    rails, curved, cant_deficiency
+        As in :func:`fra_limits`.
+
+    Returns
+    -------
+    int or None
+
+    Examples
+    --------
+    A 40 m dip of 80 mm in both rails: class 4 allows 111 mm on its 62-ft chord, class 5 69 mm.
+
+    >>> highest_fra_class(40.0, 0.080, 5), highest_fra_class(40.0, 0.080, 4)
+    (4, 4)
+    """
+    up_to = _track_class(up_to)
+    wavelength = float(check("wavelength", wavelength, "m", 0.0, low_open=True))
+    sagitta = float(check("sagitta", sagitta, "m", 0.0))
+    for cls in range(up_to, 0, -1):
+        found = fra_limits(cls, rails=rails, curved=curved, cant_deficiency=cant_deficiency)
+        if all(float(fra_quantity(name, wavelength, sagitta)[0]) <= float(lim.value) * (1 + 1e-12)
+               for name, lim in found.items()):
+            return cls
+    return None
+
+
 def _speed_rows(rule, speed, name, high_kmh, extra=lambda r: True):
     """The rows of ``rule`` that hold each speed, by (low, high] bands."""
     hint = f"{rule} gives values for 0 <= V <= {high_kmh:g} km/h." if np.isfinite(high_kmh) else ""
@@ -1520,8 +1558,16 @@ def _fra_factor(name, wavelength):
     return _warp_factor(wavelength, FRA_BASES["10 ft" if name.startswith("short warp") else "62 ft"])
 
 
-def _fra_value(name, wavelength, sagitta):
-    """The dip's value of the FRA quantity ``name``, and that quantity in words."""
+def fra_quantity(name, wavelength, sagitta):
+    """The dip's value of the FRA quantity ``name`` (a key of :func:`fra_limits`), and that
+    quantity in words. [m]
+
+    Examples
+    --------
+    >>> value, quantity = fra_quantity("62 ft chord", 30.0, 0.010)
+    >>> round(value * 1e3, 3), quantity
+    (6.985, '62 ft chord mid-ordinate')
+    """
     if name.endswith(" chord"):
         return chord_midordinate(wavelength, sagitta, FRA_CHORDS[name.removesuffix(" chord")]), \
             f"{name.removesuffix(' chord')} chord mid-ordinate"
@@ -1726,8 +1772,15 @@ D1_CRITERION = "EN 13848-5 D1 immediate action limit"
 BANE_NOR_CRITERION = "Bane NOR insulated-joint dip, 1 m base"
 
 
-def _curve_values(curve):
-    """(curved, cant deficiency [m]) of a curve mapping (None: straight track)."""
+def curve_cant_deficiency(curve):
+    """(curved, cant deficiency [m]) of a curve mapping with a ``cant_deficiency`` (None:
+    straight track, (False, 0.0)).
+
+    Examples
+    --------
+    >>> curve_cant_deficiency({"cant_deficiency": 0.1, "h_cg": 1.8, "gauge": 1.5})
+    (True, 0.1)
+    """
     if curve is None:
         return False, 0.0
     try:
@@ -1782,7 +1835,7 @@ def geometry_checks(wavelength, sagitta, speed, track_class=None, *, rails="both
     wavelength = float(check("wavelength", wavelength, "m", 0.0, _BAND_LAMBDA_MAX, low_open=True))
     sagitta = float(check("sagitta", sagitta, "m", 0.0))
     rails = check_rails(rails)
-    curved, cant = _curve_values(curve)
+    curved, cant = curve_cant_deficiency(curve)
     convention = _convention(convention)
     d1, reading = _band_value(wavelength, sagitta, "D1", convention)
     d1_limit = en13848_d1_limit(speed)
@@ -1792,7 +1845,7 @@ def geometry_checks(wavelength, sagitta, speed, track_class=None, *, rails="both
     if track_class is not None:
         track_class = _track_class(track_class)
         for name, lim in fra_limits(track_class, rails=rails, curved=curved, cant_deficiency=cant).items():
-            value, quantity = _fra_value(name, wavelength, sagitta)
+            value, quantity = fra_quantity(name, wavelength, sagitta)
             checks.append(compare(f"{lim.rows[0].rule} class {track_class}, {name}", quantity, value, lim,
                                   allowable_sagitta=float(lim.value) / float(_fra_factor(name, wavelength))))
     if insulated_joint:

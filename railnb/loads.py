@@ -3,7 +3,7 @@
 References
 ----------
 .. [1] "Railway Vehicle Modelling on an Isolated Track Defect of a Cosine Form",
-   ``shared/paper/``, Section 2.
+   the paper railnb is built from (not part of this repository), Section 2.
 """
 
 from __future__ import annotations

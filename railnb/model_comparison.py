@@ -31,7 +31,7 @@ distributed mass instead of one lumped m_TRACK, and loss of contact.
 References
 ----------
 .. [1] "Railway Vehicle Modelling on an Isolated Track Defect of a Cosine Form",
-   ``shared/paper/``, Eq. (5)–(10).
+   the paper railnb is built from (not part of this repository), Eq. (5)–(10).
 """
 
 from __future__ import annotations

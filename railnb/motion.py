@@ -45,7 +45,7 @@ beyond (overdamped).
 References
 ----------
 .. [1] "Railway Vehicle Modelling on an Isolated Track Defect of a Cosine Form",
-   ``shared/paper/``, Eq. (4)–(7).
+   the paper railnb is built from (not part of this repository), Eq. (4)–(7).
 """
 
 from __future__ import annotations

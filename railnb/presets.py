@@ -467,8 +467,8 @@ def build_case(rail="60E1", sleeper="concrete mono-block", pad="medium", ballast
     >>> c = build_case()
     >>> round(c.rho / 1e6, 1), round(c.h_track / 1e6, 1), round(c.m_track), round(c.natural_period * 1e3, 2)
     (51.9, 127.5, 433, 21.06)
-    >>> round(c.m0, 1), c.sources["J"].split(":")[0]
-    (293.5, 'secondary')
+    >>> round(c.m0, 1), c.sources["J"].split(":")[0], c.sources["h_track"].split(":")[0]
+    (293.5, 'secondary', 'illustrative')
     """
     r, s, p, b, g, v = (_pick(k, n) for k, n in zip(_KINDS, (rail, sleeper, pad, ballast, subgrade, vehicle)))
     share = float(_check_share(sleeper_share))
@@ -479,17 +479,23 @@ def build_case(rail="60E1", sleeper="concrete mono-block", pad="medium", ballast
     h = float(track.dynamic_stiffness(E, J, rho, spacing))
     m_track = float(track.participating_mass(m0, E, J, rho, spacing))
     Tn = float(track.natural_period(h, v.m_nsm.value, m_track))
+    # a value derived from others is no more certain than the least certain of them
+    layer_values = (p.stiffness, s.stiffness, b.stiffness, g.stiffness)
+    stiff = (*layer_values, r.E, r.J, s.spacing)
     sources = {
         "E": r.E.describe(),
         "J": r.J.describe(),
         "spacing": s.spacing.describe(),
         "Q": v.Q.describe(),
-        "h_track": "derived: Eq. (8) from rho, E, J, spacing",
-        "m_track": "derived: Eq. (8) from m0, rho, E, J, spacing",
+        "h_track": f"{_weakest(stiff)}: derived by Eq. (8) from rho, E, J, spacing (the weakest status of its "
+                   "inputs)",
+        "m_track": f"{_weakest((*stiff, r.mass, s.mass))}: derived by Eq. (8) from m0, rho, E, J, spacing (the "
+                   "weakest status of its inputs)",
         "m_nsm": v.m_nsm.describe(),
         "natural_period_paper": "derived: no printed value for a built case; the computed T_n",
         "rho_zstatic": "derived: equal to rho (no printed value for a built case)",
-        "rho": "derived: Eq. (3), the four layers in series",
+        "rho": f"{_weakest(layer_values)}: derived by Eq. (3), the four layers in series (the weakest status of "
+               "the layers)",
         "layers": _weakest((p.stiffness, s.stiffness, b.stiffness, g.stiffness)) + ": " + "; ".join(
             f"{n} {x.describe()}" for n, x in zip(LAYER_NAMES, (p.stiffness, s.stiffness, b.stiffness,
                                                                  g.stiffness))),

@@ -34,7 +34,7 @@ two extrema (or y₁ itself, when y falls or rises away from it from the start).
 References
 ----------
 .. [1] "Railway Vehicle Modelling on an Isolated Track Defect of a Cosine Form",
-   ``shared/paper/``, Eq. (10) and Table 1.
+   the paper railnb is built from (not part of this repository), Eq. (10) and Table 1.
 .. [2] C. M. Harris, A. G. Piersol, *Harris' Shock and Vibration Handbook*, 5th ed.,
    ch. 8 (primary, residual and maximax shock response spectra).
 """

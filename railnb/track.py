@@ -22,7 +22,7 @@ consistent with Eq. (8) (h_TRACK = ρ/Ā). See ``tests/test_track.py``.
 References
 ----------
 .. [1] "Railway Vehicle Modelling on an Isolated Track Defect of a Cosine Form",
-   ``shared/paper/``; Eq. numbers as printed there.
+   the paper railnb is built from (not part of this repository); Eq. numbers as printed there.
 """
 
 from __future__ import annotations

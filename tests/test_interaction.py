@@ -421,7 +421,7 @@ def test_a_negligible_suspension_changes_nothing(case_track, wheel):
 @pytest.mark.parametrize("speed_kmh, angle", [(100, 5e-3), (200, 3e-3)])
 def test_dipped_joint_shows_p1_and_p2_and_p2_matches_jenkins(case_track, wheel, speed_kmh, angle):
     """P1, the first peak (the largest within 0.5 ms of the kink), falls in Jenkins' P1
-    window of 0.25–0.5 ms (shared/TRACK_MODELS.md §4), is the first local maximum, and is
+    window of 0.25–0.5 ms (Jenkins et al., 1974, as commonly quoted), is the first local maximum, and is
     above P2; P2 between T_n/8 and T_n/2, within ±5 % of Jenkins' formula with the paper's
     equivalent m_TRACK, h_TRACK and damping (the beam model gives 0.99–1.02 of it from 80
     to 250 km/h). Increments are measured from the same run on a perfect rail, which

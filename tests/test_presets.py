@@ -167,3 +167,14 @@ def test_every_dashboard_starts_from_a_built_case(cls):
             assert v["m_nsm"] == pytest.approx(0.4)
     finally:
         plt.close(d.fig)
+
+
+def test_derived_values_carry_the_weakest_status_of_their_inputs():
+    # h_TRACK, m_TRACK and rho come from the layers (illustrative ballast and subgrade among them)
+    c = presets.build_case()
+    for name in ("h_track", "m_track", "rho"):
+        assert c.sources[name].startswith("illustrative: derived"), name
+    # with every layer at least secondary, rho is secondary too: pads are (Othman et al.), but the
+    # sleeper layer and the ballast are illustrative in every preset, so rho stays illustrative
+    statuses = {v.stiffness.status for table in (presets.PADS, presets.BALLASTS, presets.SUBGRADES) for v in table.values()}
+    assert "illustrative" in statuses and presets.build_case(pad="stiff").sources["rho"].startswith("illustrative")

@@ -76,3 +76,12 @@ def test_ci_tests_the_floors_of_pyproject_after_the_readme_command():
         assert f"{name}>={version}" in declared
         assert f"{name} {version}" in README, f"README does not say the floor {name} {version}"
     assert set(floors.pins()) == {"pytest", "hypothesis"}
+
+
+def test_nothing_cites_the_project_notes_that_are_not_in_the_repository():
+    """A reader of railnb cannot open the project's notes folder: sources are cited as themselves."""
+    notes = "shared" + "/"
+    for folder in ("railnb", "tests", "docs", "notebooks", "scripts", "benchmarks"):
+        for path in (ROOT / folder).rglob("*"):
+            if path.suffix in (".py", ".md", ".ipynb") and path.is_file():
+                assert notes not in path.read_text(encoding="utf-8"), path
