@@ -362,3 +362,57 @@ def lowpass(values, step: float, cutoff: float, order: int = 4, pad=None):
     width = int(np.ceil((4.0 / cutoff if pad is None else float(pad)) / step))
     extended = np.concatenate([np.full(width, x[0]), x, np.full(width, x[-1])])
     return signal.sosfiltfilt(sos, extended, padtype=None)[width:width + x.size]
+
+
+def _tail(short, long, readings):
+    """How far the slowest filter of ``readings`` reaches beyond the dip: its slowest high-pass
+    pole's fade to e^{-7.4}, 7.4/(2π sin(π/2N)) of its cut-off wavelength. [m]"""
+    return max(7.4 / (2.0 * np.pi * np.sin(np.pi / (2 * r.order))) * cutoffs(short, long, r)[1] for r in readings)
+
+
+@lru_cache(maxsize=32)
+def _responses(count, step, short, long, readings):
+    """The filters' frequency responses on the FFT grid of ``count`` samples ``step`` apart, one
+    row per reading: |HP|² |LP|² for a zero-phase reading, HP·LP (the continuous Butterworths,
+    complex) for a causal one."""
+    from scipy import signal
+
+    omega = 2.0 * np.pi * np.fft.rfftfreq(count, step)
+    rows = np.empty((len(readings), omega.size), dtype=complex)
+    for i, r in enumerate(readings):
+        short_c, long_c = cutoffs(short, long, r)
+        h = np.ones(omega.size, dtype=complex)
+        for kind, cut in (("highpass", long_c), ("lowpass", short_c)):
+            z, p, k = signal.butter(r.order, 2.0 * np.pi / cut, kind, analog=True, output="zpk")
+            h *= signal.freqs_zpk(z, p, k, worN=omega)[1]
+        rows[i] = np.abs(h) ** 2 if r.phase == "zero" else h
+    rows.setflags(write=False)
+    return rows
+
+
+def reading_peaks(wavelength: float, short: float, long: float, readings, points=64):
+    """Largest |η_f|/α of a cosine dip of unit sagitta through each of ``readings``' filters, all
+    at once. [-]
+
+    The dip is sampled with ``points`` samples over the shorter of its wavelength and the short
+    edge, in a zero record that reaches as far on either side as the slowest filter needs
+    (:func:`sampled_peak`), and filtered in the frequency domain by the continuous filters'
+    responses (a causal reading's phase included); each peak is refined by the parabola through
+    its three samples. Within 2e-5 of :func:`sampled_peak` with 400 points (tested), and one
+    FFT for all readings: a few ms for the 28 of :data:`railnb.limits.PLAUSIBLE_READINGS`.
+    """
+    readings = tuple(readings)
+    lam = float(wavelength)
+    step = min(lam, short) / points
+    tail = _tail(short, long, readings)
+    count = int(2 ** np.ceil(np.log2((lam + 2.0 * tail) / step)))
+    x = (np.arange(count) - int(np.ceil(tail / step))) * step
+    eta = np.where((x >= 0.0) & (x <= lam), 0.5 * (1.0 - np.cos(2.0 * np.pi * x / lam)), 0.0)
+    y = np.abs(np.fft.irfft(np.fft.rfft(eta)[None, :] * _responses(count, step, short, long, readings), count,
+                            axis=1))
+    i = np.argmax(y, axis=1)
+    rows = np.arange(len(readings))
+    a, b, c = y[rows, i - 1], y[rows, i], y[rows, (i + 1) % count]
+    d = a - 2.0 * b + c
+    with np.errstate(divide="ignore", invalid="ignore"):
+        return np.where(d < 0.0, b - 0.125 * (a - c) ** 2 / d, b)

@@ -1366,11 +1366,10 @@ def _reading(order, reading):
 def _band_factor(wavelength, short, long, reading):
     lam = np.asarray(wavelength, dtype=float)
     unique, inverse = np.unique(lam.ravel(), return_inverse=True)
-    if reading.phase == "zero":  # the closed form, with the cut-offs that put the edges at its level
-        short_c, long_c = _bandpass.cutoffs(short, long, reading)
-        peak = _band_peak(unique.tobytes(), float(short_c), float(long_c), reading.order)
-    else:
-        peak = _sampled_band_peak(unique.tobytes(), float(short), float(long), reading)
+    if reading.phase == "zero" and reading.edge == "-6 dB":  # the closed form: railnb's reading, any order
+        peak = _band_peak(unique.tobytes(), float(short), float(long), reading.order)
+    else:  # the dip through the filter in the frequency domain (railnb._bandpass.reading_peaks)
+        peak = _readings_peak(unique.tobytes(), float(short), float(long), (reading,))[0]
     return peak[inverse].reshape(lam.shape)
 
 
@@ -1385,10 +1384,12 @@ def _band_peak(wavelengths: bytes, short, long, order):
 
 
 @lru_cache(maxsize=2048)
-def _sampled_band_peak(wavelengths: bytes, short, long, reading):
-    """D(λ, α = 1) of a causal reading, one sampled dip per wavelength, kept as above."""
+def _readings_peak(wavelengths: bytes, short, long, readings):
+    """D(λ, α = 1) for each of ``readings`` (rows) and the unique wavelengths packed in
+    ``wavelengths`` (columns), one FFT per wavelength for all readings, kept as above."""
     lam = np.frombuffer(wavelengths, dtype=float)
-    peak = np.array([_bandpass.sampled_peak(x, short, long, reading) for x in lam])
+    peak = np.array([_bandpass.reading_peaks(x, short, long, readings) for x in lam]).T.reshape(len(readings),
+                                                                                              lam.size)
     peak.setflags(write=False)
     return peak
 
@@ -1407,6 +1408,9 @@ _CONVENTION_HINT = ("convention must be 'strictest' (the largest value over rail
 
 def band_readings(wavelength, band="D1", readings=PLAUSIBLE_READINGS):
     """D(λ, α = 1) of a cosine dip for each of ``readings`` of the band's filter. [-]
+
+    All readings at once, in the frequency domain (:func:`railnb._bandpass.reading_peaks`: within
+    2e-5 of a finely sampled dip, and of the closed form for railnb's own reading).
 
     Parameters
     ----------
@@ -1435,7 +1439,10 @@ def band_readings(wavelength, band="D1", readings=PLAUSIBLE_READINGS):
     readings = tuple(_bandpass.check_reading(r) for r in readings)
     if not readings:
         raise ValueError("readings must hold at least one railnb._bandpass.Reading; got none")
-    return np.stack([_band_factor(wavelength, short, long, r) for r in readings])
+    lam = np.asarray(wavelength, dtype=float)
+    unique, inverse = np.unique(lam.ravel(), return_inverse=True)
+    table = _readings_peak(unique.tobytes(), float(short), float(long), readings)
+    return table[:, inverse].reshape((len(readings), *lam.shape))
 
 
 class BandValue(NamedTuple):

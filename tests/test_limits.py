@@ -520,3 +520,14 @@ def test_the_verdict_takes_the_strictest_reading_and_says_so():
     (own,) = [c for c in limits.geometry_checks(22.0, 0.01, 250 * KMH, convention="railnb")
               if c.name == limits.D1_CRITERION]
     assert own.value == pytest.approx(float(limits.d1_mean_to_peak(22.0, 0.01)))
+
+
+def test_all_readings_at_once_are_each_reading_of_the_sampled_dip():
+    # the frequency-domain batch (railnb._bandpass.reading_peaks) against the dip filtered sample by sample
+    for wavelength in (1.0, 4.0, 24.0, 55.0):
+        batch = limits.band_readings(wavelength)
+        for reading, value in zip(limits.PLAUSIBLE_READINGS[::5], batch[::5]):
+            assert value == pytest.approx(_bandpass.sampled_peak(wavelength, 3.0, 25.0, reading, points=400), rel=3e-5)
+    own = limits.PLAUSIBLE_READINGS.index(limits.RAILNB_READING)
+    lam = np.geomspace(1.0, 70.0, 12)
+    np.testing.assert_allclose(limits.band_readings(lam)[own], limits.d1_mean_to_peak(lam, 1.0), rtol=2e-5)
