@@ -1831,13 +1831,16 @@ def geometry_checks(wavelength, sagitta, speed, track_class=None, *, rails="both
 
     Examples
     --------
-    A 10 m, 10 mm dip at 160 km/h on FRA class 5 track, at an insulated joint:
+    A 10 m, 10 mm dip at 140 km/h (within class 5's 90 mph for passenger trains, 49 CFR 213.9)
+    on FRA class 5 track, at an insulated joint:
 
-    >>> for c in geometry_checks(10.0, 0.010, 160 / 3.6, track_class=5, insulated_joint=True):
+    >>> for c in geometry_checks(10.0, 0.010, 140 / 3.6, track_class=5, insulated_joint=True):
     ...     print(c.name, round(c.value * 1e3, 2), round(c.limit * 1e3, 2), c.passes, c.status)
     EN 13848-5 D1 immediate action limit 6.6 23.0 True unsourced
     49 CFR 213.63 class 5, 62 ft chord 10.0 31.75 True verified
     Bane NOR insulated-joint dip, 1 m base 0.24 0.5 True verified
+
+    The class's speed is a criterion of :func:`railnb.assessment.assess`, not of the geometry.
     """
     wavelength = float(check("wavelength", wavelength, "m", 0.0, _BAND_LAMBDA_MAX, low_open=True))
     sagitta = float(check("sagitta", sagitta, "m", 0.0))
