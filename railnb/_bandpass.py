@@ -1,4 +1,4 @@
-"""Closed-form zero-phase Butterworth band-pass of a cosine dip (the machinery of
+r"""Closed-form zero-phase Butterworth band-pass of a cosine dip (the machinery of
 :func:`railnb.limits.band_mean_to_peak`).
 
 The filter
@@ -8,15 +8,15 @@ with cut-off ν_a = 1/λ_long, in cascade with a Butterworth low-pass of order N
 cut-off ν_b = 1/λ_short, applied forward and backward (zero phase), so that its
 frequency response is real and equal to the squared Butterworth magnitudes:
 
-.. math:: H(\\nu) = \\frac{1}{1 + (\\nu_a/\\nu)^{2N}}\\;\\frac{1}{1 + (\\nu/\\nu_b)^{2N}}
-          = \\frac{\\nu^{2N}\\,\\nu_b^{2N}}{(\\nu^{2N} + \\nu_a^{2N})(\\nu^{2N} + \\nu_b^{2N})}.
+.. math:: H(\nu) = \frac{1}{1 + (\nu_a/\nu)^{2N}}\;\frac{1}{1 + (\nu/\nu_b)^{2N}}
+          = \frac{\nu^{2N}\,\nu_b^{2N}}{(\nu^{2N} + \nu_a^{2N})(\nu^{2N} + \nu_b^{2N})}.
 
 Its kernel (impulse response), by residues in the upper half plane (H is even, decays
 as ν^{-2N} and has simple poles at ν^{2N} = -ν_a^{2N} and ν^{2N} = -ν_b^{2N}), is a
 sum of decaying complex exponentials,
 
-.. math:: K(x) = \\sum_p A_p\\, e^{2\\pi i p |x|}, \\qquad
-          A_p = 2\\pi i\\,\\mathrm{Res}_{\\nu=p} H,
+.. math:: K(x) = \sum_p A_p\, e^{2\pi i p |x|}, \qquad
+          A_p = 2\pi i\,\mathrm{Res}_{\nu=p} H,
 
 with Res = p ν_b^{2N} / (2N (ν_b^{2N} - ν_a^{2N})) at the N upper poles of the
 high-pass family and minus the same expression at those of the low-pass family.

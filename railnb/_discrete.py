@@ -1,15 +1,15 @@
-"""The one-mass model of the wheel on the track, stepped exactly over a sampled profile.
+r"""The one-mass model of the wheel on the track, stepped exactly over a sampled profile.
 
 Internal machinery of :mod:`railnb.irregularity` (its time-domain functions): the model
 
-.. math:: M \\ddot z + \\Gamma \\dot z + h z = -m\\, \\ddot\\eta(t),
-          \\qquad M = m + m_{TRACK},
+.. math:: M \ddot z + \Gamma \dot z + h z = -m\, \ddot\eta(t),
+          \qquad M = m + m_{TRACK},
 
 driven by the profile η taken **linear between its samples** (time step dt). Such a profile
 has a kink at every sample, so η̈ is a train of impulses and ż jumps at the samples by
 −(m/M)·(the jump of η̇). The impulses vanish in the variable q = z + (m/M)·η:
 
-.. math:: M \\ddot q + \\Gamma \\dot q + h q = g(t) = \\frac{m}{M}\\left(\\Gamma \\dot\\eta + h\\, \\eta\\right),
+.. math:: M \ddot q + \Gamma \dot q + h q = g(t) = \frac{m}{M}\left(\Gamma \dot\eta + h\, \eta\right),
 
 whose forcing g is linear on each step (η linear, η̇ constant) and jumps only at the
 samples. The state (q, q̇) is therefore advanced exactly by one matrix exponential per

@@ -1,9 +1,9 @@
-"""Closed-form solutions of the wheel's normalised equation of motion (internal).
+r"""Closed-form solutions of the wheel's normalised equation of motion (internal).
 
 The models of :mod:`railnb.motion`, :mod:`railnb.defect` and :mod:`railnb.shock_spectrum`
 all solve one linear oscillator from rest, in the normalised form of Section 4,
 
-.. math:: y'' + 2\\zeta (2\\pi n)\\, y' + (2\\pi n)^2 y = -2\\pi^2 \\cos 2\\pi\\mu
+.. math:: y'' + 2\zeta (2\pi n)\, y' + (2\pi n)^2 y = -2\pi^2 \cos 2\pi\mu
 
 on the defect (0 ≤ μ ≤ 1) and = 0 after it. This module holds how the solutions are
 evaluated, apart from the equations (which the model modules state):

@@ -1,12 +1,12 @@
-"""The wheel on an isolated cosine defect, in the paper's normalised form (Sections 4–5).
+r"""The wheel on an isolated cosine defect, in the paper's normalised form (Sections 4–5).
 
 Everything here is dimensionless. Along the defect μ = x/λ = t/T₁ runs from 0 to 1;
 n = ω_n/ω₁ = T₁/T_n compares the time to cross the defect with the natural period;
 y = (m_NSM + m_TRACK)/m_NSM · z/α is the deflection per unit sagitta, scaled by the
 mass ratio. With these, Eq. (10) of the paper is
 
-.. math:: y(\\mu, n) = \\frac{1}{2}\\,\\frac{1}{1 - n^2}
-          \\left[\\cos 2\\pi\\mu - \\cos 2\\pi n\\mu\\right],
+.. math:: y(\mu, n) = \frac{1}{2}\,\frac{1}{1 - n^2}
+          \left[\cos 2\pi\mu - \cos 2\pi n\mu\right],
 
 the solution of y'' + (2πn)² y = −2π² cos 2πμ with y(0) = y'(0) = 0 (primes are
 d/dμ): a dip of full depth α, (α/2)(1 − cos 2πx/λ), entered at rest.
@@ -15,8 +15,8 @@ Resonance
 ---------
 At n = 1 the printed formula is 0/0. Written as a product,
 
-.. math:: y = -\\pi\\mu\\, \\frac{\\sin \\pi\\mu(1+n)}{1+n}\\,
-          \\operatorname{sinc} \\mu(1-n),
+.. math:: y = -\pi\mu\, \frac{\sin \pi\mu(1+n)}{1+n}\,
+          \operatorname{sinc} \mu(1-n),
 
 with sinc x = sin(πx)/(πx), it is exact and smooth through n = 1: no branch, no
 cancellation, the same relative accuracy at |n − 1| = 1e-12 as anywhere else.
@@ -29,8 +29,8 @@ under it. The participating track mass on the spring h_TRACK (and a damper Γ) a
 unsprung mass obey, with P the dynamic increment of the wheel–rail contact force
 (compressive positive),
 
-.. math:: m_{TRACK}\\, \\ddot z + \\Gamma \\dot z + h_{TRACK}\\, z = P, \\qquad
-          m_{NSM}\\, (\\ddot z + \\ddot\\eta) = -P,
+.. math:: m_{TRACK}\, \ddot z + \Gamma \dot z + h_{TRACK}\, z = P, \qquad
+          m_{NSM}\, (\ddot z + \ddot\eta) = -P,
 
 whose sum is the paper's Eq. (5)/(7), M z̈ + Γ ż + h z = −m_NSM η̈ (M = m_NSM + m_TRACK
 stands on the left because the track mass moves with z; only the wheel's mass on the
@@ -46,9 +46,9 @@ right, because only the wheel follows the profile). Two forces follow, and they 
 In units of F₀ = α·m_NSM·ω_n² = α·h_TRACK·m_NSM/M, with
 c(μ) = cos 2πμ on the defect (0 before and after it, where η̈ = 0),
 
-.. math:: \\frac{F}{F_0} = y + \\frac{\\zeta}{\\pi n}\\, y', \\qquad
-          \\frac{P}{F_0} = \\frac{m_{NSM}}{M}\\left(y + \\frac{\\zeta}{\\pi n}\\, y'\\right)
-          - \\frac{m_{TRACK}}{M}\\, \\frac{c(\\mu)}{2 n^2}.
+.. math:: \frac{F}{F_0} = y + \frac{\zeta}{\pi n}\, y', \qquad
+          \frac{P}{F_0} = \frac{m_{NSM}}{M}\left(y + \frac{\zeta}{\pi n}\, y'\right)
+          - \frac{m_{TRACK}}{M}\, \frac{c(\mu)}{2 n^2}.
 
 Undamped, F/F₀ is y itself: Table 1 is the peak of the force into the track.
 
@@ -110,11 +110,11 @@ def _n(n, high=None):
 
 
 def response(mu, n):
-    """Normalised deflection of the wheel on the defect, Eq. (10).
+    r"""Normalised deflection of the wheel on the defect, Eq. (10).
 
-    .. math:: y(\\mu, n) = \\frac{m_{NSM} + m_{TRACK}}{m_{NSM}} \\frac{z}{\\alpha}
-              = \\frac{1}{2}\\,\\frac{1}{1 - n^2}
-              \\left[\\cos 2\\pi\\mu - \\cos 2\\pi n\\mu\\right]
+    .. math:: y(\mu, n) = \frac{m_{NSM} + m_{TRACK}}{m_{NSM}} \frac{z}{\alpha}
+              = \frac{1}{2}\,\frac{1}{1 - n^2}
+              \left[\cos 2\pi\mu - \cos 2\pi n\mu\right]
 
     Parameters
     ----------
@@ -147,10 +147,10 @@ def response(mu, n):
 
 
 def response_slope(mu, n):
-    """Slope dy/dμ of Eq. (10), exact through n = 1.
+    r"""Slope dy/dμ of Eq. (10), exact through n = 1.
 
-    .. math:: \\frac{dy}{d\\mu} = \\frac{\\pi}{1 - n^2}
-              \\left[n \\sin 2\\pi n\\mu - \\sin 2\\pi\\mu\\right]
+    .. math:: \frac{dy}{d\mu} = \frac{\pi}{1 - n^2}
+              \left[n \sin 2\pi n\mu - \sin 2\pi\mu\right]
 
     Parameters
     ----------
@@ -173,11 +173,11 @@ def response_slope(mu, n):
 
 
 def acceleration_factor(mu, n):
-    """The bracket of Eq. (13): the track's acceleration under the wheel per unit ω₁² and sagitta.
+    r"""The bracket of Eq. (13): the track's acceleration under the wheel per unit ω₁² and sagitta.
 
-    .. math:: f(\\mu, n) = \\frac{1}{2}\\,\\frac{1}{1 - n^2}
-              \\left[\\cos 2\\pi\\mu - n^2 \\cos 2\\pi n\\mu\\right]
-              = y(\\mu, n) + \\tfrac{1}{2}\\cos 2\\pi n\\mu
+    .. math:: f(\mu, n) = \frac{1}{2}\,\frac{1}{1 - n^2}
+              \left[\cos 2\pi\mu - n^2 \cos 2\pi n\mu\right]
+              = y(\mu, n) + \tfrac{1}{2}\cos 2\pi n\mu
 
     so that (m_NSM + m_TRACK)/m_NSM · z''/α = −ω₁² f, with ω₁ = 2π/T₁ = 2π/(n T_n);
     in units of g, Eq. (13) divides by g. z is the track deflection under the wheel, so z''
@@ -213,9 +213,9 @@ def acceleration_factor(mu, n):
 
 
 def peak_response(n):
-    """The maximum of the signed y(μ, n) over the defect, and where it occurs: Table 1.
+    r"""The maximum of the signed y(μ, n) over the defect, and where it occurs: Table 1.
 
-    .. math:: \\zeta(n) = \\max_{0 \\le \\mu \\le 1} y(\\mu, n)
+    .. math:: \zeta(n) = \max_{0 \le \mu \le 1} y(\mu, n)
 
     (the paper calls it ζ; railnb keeps ζ for the damping ratio).
 
@@ -255,10 +255,10 @@ def peak_response(n):
 
 
 def peak_acceleration_factor(n):
-    """The largest |f(μ, n)| over the defect: the peak of Eq. (13) per unit ω₁².
+    r"""The largest |f(μ, n)| over the defect: the peak of Eq. (13) per unit ω₁².
 
-    .. math:: |f|_{max}(n) = \\max_{0 \\le \\mu \\le 1}
-              \\left|\\frac{1}{2}\\,\\frac{\\cos 2\\pi\\mu - n^2 \\cos 2\\pi n\\mu}{1 - n^2}\\right|
+    .. math:: |f|_{max}(n) = \max_{0 \le \mu \le 1}
+              \left|\frac{1}{2}\,\frac{\cos 2\pi\mu - n^2 \cos 2\pi n\mu}{1 - n^2}\right|
 
     so that the largest acceleration of the track under the wheel (of the track deflection z,
     not of the wheel, z + η) on the defect is α · m_NSM/(m_NSM + m_TRACK) · ω₁² · |f|_max.
@@ -296,13 +296,13 @@ def peak_acceleration_factor(n):
 
 
 def passage(mu, n, damping_ratio=0.0):
-    """The whole passage: y(μ) on the defect (0 ≤ μ ≤ 1) and the free vibration after it.
+    r"""The whole passage: y(μ) on the defect (0 ≤ μ ≤ 1) and the free vibration after it.
 
     The normalised equation of motion with damping (Eq. 5/7 in the form of Eq. 10),
 
-    .. math:: y'' + 2\\zeta(2\\pi n)\\, y' + (2\\pi n)^2 y =
-              \\begin{cases} -2\\pi^2 \\cos 2\\pi\\mu & 0 \\le \\mu \\le 1 \\\\
-              0 & \\mu > 1 \\end{cases}
+    .. math:: y'' + 2\zeta(2\pi n)\, y' + (2\pi n)^2 y =
+              \begin{cases} -2\pi^2 \cos 2\pi\mu & 0 \le \mu \le 1 \\
+              0 & \mu > 1 \end{cases}
 
     from rest, y(0) = y'(0) = 0. Beyond the paper, which stops at μ = 1 and ζ = 0.
 
@@ -360,10 +360,10 @@ def _track_force(mu, n, zeta):
 
 
 def track_force(mu, n, damping_ratio=0.0):
-    """The force into the track over the whole passage, per F₀ = α·m_NSM·ω_n².
+    r"""The force into the track over the whole passage, per F₀ = α·m_NSM·ω_n².
 
-    .. math:: \\frac{F}{F_0} = \\frac{h_{TRACK}\\, z + \\Gamma \\dot z}{\\alpha\\, m_{NSM}\\, \\omega_n^2}
-              = y + \\frac{\\zeta}{\\pi n}\\, y'
+    .. math:: \frac{F}{F_0} = \frac{h_{TRACK}\, z + \Gamma \dot z}{\alpha\, m_{NSM}\, \omega_n^2}
+              = y + \frac{\zeta}{\pi n}\, y'
 
     (module docstring): the spring and damper force of the track under the wheel, what
     the rail seat passes on to the sleepers and the ballast.
@@ -399,11 +399,11 @@ def track_force(mu, n, damping_ratio=0.0):
 
 
 def contact_force(mu, n, mass_ratio, damping_ratio=0.0):
-    """The wheel–rail contact force increment over the whole passage, per F₀ = α·m_NSM·ω_n².
+    r"""The wheel–rail contact force increment over the whole passage, per F₀ = α·m_NSM·ω_n².
 
-    .. math:: \\frac{P}{F_0} = -\\frac{m_{NSM}\\,(\\ddot z + \\ddot\\eta)}{\\alpha\\, m_{NSM}\\, \\omega_n^2}
-              = \\frac{m_{NSM}}{M}\\left(y + \\frac{\\zeta}{\\pi n}\\, y'\\right)
-              - \\frac{m_{TRACK}}{M}\\,\\frac{c(\\mu)}{2 n^2}
+    .. math:: \frac{P}{F_0} = -\frac{m_{NSM}\,(\ddot z + \ddot\eta)}{\alpha\, m_{NSM}\, \omega_n^2}
+              = \frac{m_{NSM}}{M}\left(y + \frac{\zeta}{\pi n}\, y'\right)
+              - \frac{m_{TRACK}}{M}\,\frac{c(\mu)}{2 n^2}
 
     with M = m_NSM + m_TRACK and c = cos 2πμ on the defect, 0 after it
     (module docstring).

@@ -74,9 +74,9 @@ def _track(h, m_nsm, m_track):
 
 
 def forcing_period(speed, wavelength):
-    """Time for the wheel to cross the defect, T₁ (Section 4).
+    r"""Time for the wheel to cross the defect, T₁ (Section 4).
 
-    .. math:: T_1 = \\frac{\\lambda}{V}
+    .. math:: T_1 = \frac{\lambda}{V}
 
     (The extracted text prints "ω₁ = λ/V"; it is T₁ = λ/V, and ω₁ = 2π/T₁.)
 
@@ -158,10 +158,10 @@ def _state(t, speed, wavelength, h, m_nsm, m_track):
 
 
 def track_deflection(t, speed, wavelength, sagitta, h, m_nsm, m_track):
-    """Supplementary deflection of the track under the wheel on the defect, z(t), Eq. (9).
+    r"""Supplementary deflection of the track under the wheel on the defect, z(t), Eq. (9).
 
-    .. math:: z(t) = \\frac{\\alpha}{2}\\,\\frac{m_{NSM}}{m_{NSM} + m_{TRACK}}\\,
-              \\frac{1}{1 - n^2}\\left[\\cos\\omega_1 t - \\cos\\omega_n t\\right]
+    .. math:: z(t) = \frac{\alpha}{2}\,\frac{m_{NSM}}{m_{NSM} + m_{TRACK}}\,
+              \frac{1}{1 - n^2}\left[\cos\omega_1 t - \cos\omega_n t\right]
 
     Parameters
     ----------
@@ -206,11 +206,11 @@ def track_deflection(t, speed, wavelength, sagitta, h, m_nsm, m_track):
 
 
 def track_acceleration(t, speed, wavelength, sagitta, h, m_nsm, m_track):
-    """Acceleration of the track deflection under the wheel, z''(t), Eq. (12b) and (13).
+    r"""Acceleration of the track deflection under the wheel, z''(t), Eq. (12b) and (13).
 
-    .. math:: \\ddot z(t) = -\\alpha\\, \\frac{m_{NSM}}{m_{NSM} + m_{TRACK}}\\,
-              \\omega_1^2\\, \\frac{1}{2}\\,\\frac{1}{1-n^2}
-              \\left[\\cos\\omega_1 t - n^2\\cos\\omega_n t\\right]
+    .. math:: \ddot z(t) = -\alpha\, \frac{m_{NSM}}{m_{NSM} + m_{TRACK}}\,
+              \omega_1^2\, \frac{1}{2}\,\frac{1}{1-n^2}
+              \left[\cos\omega_1 t - n^2\cos\omega_n t\right]
 
     Parameters
     ----------
@@ -247,10 +247,10 @@ def _dip(mu, alpha, w1):
 
 
 def wheel_displacement(t, speed, wavelength, sagitta, h, m_nsm, m_track):
-    """Vertical displacement of the wheel on the defect, z(t) + η(t), downward positive.
+    r"""Vertical displacement of the wheel on the defect, z(t) + η(t), downward positive.
 
-    .. math:: z + \\eta = \\alpha\\, \\frac{m_{NSM}}{M}\\, y(\\mu, n)
-              + \\frac{\\alpha}{2}\\left(1 - \\cos 2\\pi\\mu\\right), \\qquad \\mu = \\frac{t}{T_1}
+    .. math:: z + \eta = \alpha\, \frac{m_{NSM}}{M}\, y(\mu, n)
+              + \frac{\alpha}{2}\left(1 - \cos 2\pi\mu\right), \qquad \mu = \frac{t}{T_1}
 
     Parameters
     ----------
@@ -280,11 +280,11 @@ def wheel_displacement(t, speed, wavelength, sagitta, h, m_nsm, m_track):
 
 
 def wheel_acceleration(t, speed, wavelength, sagitta, h, m_nsm, m_track):
-    """Vertical acceleration of the wheel on the defect, z''(t) + η''(t).
+    r"""Vertical acceleration of the wheel on the defect, z''(t) + η''(t).
 
-    .. math:: \\ddot z + \\ddot\\eta = -\\frac{P}{m_{NSM}}
-              = -\\alpha\\, \\frac{m_{NSM}}{M}\\, \\omega_1^2\\, f(\\mu, n)
-              + \\frac{\\alpha}{2}\\, \\omega_1^2 \\cos 2\\pi\\mu
+    .. math:: \ddot z + \ddot\eta = -\frac{P}{m_{NSM}}
+              = -\alpha\, \frac{m_{NSM}}{M}\, \omega_1^2\, f(\mu, n)
+              + \frac{\alpha}{2}\, \omega_1^2 \cos 2\pi\mu
 
     Parameters
     ----------
@@ -349,11 +349,11 @@ def track_force_increment(t, speed, wavelength, sagitta, h, m_nsm, m_track):
 
 
 def contact_force_increment(t, speed, wavelength, sagitta, h, m_nsm, m_track):
-    """Dynamic increment of the wheel–rail contact force on the defect, P(t).
+    r"""Dynamic increment of the wheel–rail contact force on the defect, P(t).
 
-    .. math:: P = h_{TRACK}\\, z + m_{TRACK}\\, \\ddot z = -m_{NSM}\\,(\\ddot z + \\ddot\\eta)
-              = \\alpha\\, m_{NSM}\\, \\omega_n^2 \\left[\\frac{m_{NSM}}{M}\\, y - \\frac{m_{TRACK}}{M}\\,
-              \\frac{\\cos 2\\pi\\mu}{2 n^2}\\right]
+    .. math:: P = h_{TRACK}\, z + m_{TRACK}\, \ddot z = -m_{NSM}\,(\ddot z + \ddot\eta)
+              = \alpha\, m_{NSM}\, \omega_n^2 \left[\frac{m_{NSM}}{M}\, y - \frac{m_{TRACK}}{M}\,
+              \frac{\cos 2\pi\mu}{2 n^2}\right]
 
     Parameters
     ----------
@@ -399,10 +399,10 @@ def _peak(speed, wavelength, sagitta, h, m_nsm, m_track):
 
 
 def peak_track_deflection(speed, wavelength, sagitta, h, m_nsm, m_track):
-    """Largest supplementary track deflection on the defect, z_max (Eq. 11 and Table 1).
+    r"""Largest supplementary track deflection on the defect, z_max (Eq. 11 and Table 1).
 
-    .. math:: z_{max} = \\alpha\\, \\frac{m_{NSM}}{m_{NSM} + m_{TRACK}}\\,
-              \\max_{0\\le\\mu\\le 1} y(\\mu, n)
+    .. math:: z_{max} = \alpha\, \frac{m_{NSM}}{m_{NSM} + m_{TRACK}}\,
+              \max_{0\le\mu\le 1} y(\mu, n)
 
     Parameters
     ----------
@@ -452,10 +452,10 @@ def peak_track_force_increment(speed, wavelength, sagitta, h, m_nsm, m_track):
 
 
 def peak_contact_force_increment(speed, wavelength, sagitta, h, m_nsm, m_track):
-    """Largest increment of the wheel–rail contact force on the defect, P_max.
+    r"""Largest increment of the wheel–rail contact force on the defect, P_max.
 
-    .. math:: P_{max} = \\alpha\\, m_{NSM}\\, \\omega_n^2 \\max_{0 \\le \\mu \\le 1}
-              \\left[\\frac{m_{NSM}}{M}\\, y(\\mu, n) - \\frac{m_{TRACK}}{M}\\,\\frac{\\cos 2\\pi\\mu}{2 n^2}\\right]
+    .. math:: P_{max} = \alpha\, m_{NSM}\, \omega_n^2 \max_{0 \le \mu \le 1}
+              \left[\frac{m_{NSM}}{M}\, y(\mu, n) - \frac{m_{TRACK}}{M}\,\frac{\cos 2\pi\mu}{2 n^2}\right]
 
     Parameters
     ----------

@@ -1,12 +1,12 @@
-"""The random rail surface: standard vertical-profile spectra, random profiles, the wheel's response.
+r"""The random rail surface: standard vertical-profile spectra, random profiles, the wheel's response.
 
 The paper's abstract starts from a running surface "of a random form" and asks for the
 dynamic load to be treated statistically; its body treats one cosine defect. This module
 closes that loop with the *same* linear model as the isolated defect (Sections 3–4):
 
-.. math:: (m_{NSM} + m_{TRACK})\\, \\ddot z + \\Gamma\\, \\dot z + h_{TRACK}\\, z
-          = -m_{NSM}\\, \\ddot\\eta(t), \\qquad \\eta(t) = \\eta(x = V t),
-          \\qquad \\Gamma = 2 \\zeta \\sqrt{h_{TRACK} M},
+.. math:: (m_{NSM} + m_{TRACK})\, \ddot z + \Gamma\, \dot z + h_{TRACK}\, z
+          = -m_{NSM}\, \ddot\eta(t), \qquad \eta(t) = \eta(x = V t),
+          \qquad \Gamma = 2 \zeta \sqrt{h_{TRACK} M},
 
 driven now by a random profile η(x) drawn from a standard spectrum; z is the track
 deflection under the wheel, the wheel is at z + η. Two forces follow, as on the defect
@@ -26,8 +26,8 @@ Convention: one-sided, per radian
 Every spectral density in railnb is **one-sided in angular spatial frequency**:
 Ω = 2π/λ [rad/m], S(Ω) [m²/(rad/m)], and the profile's variance is
 
-.. math:: \\sigma_\\eta^2 = \\int_0^\\infty S(\\Omega)\\, d\\Omega
-          \\quad(\\text{over the valid band in practice}).
+.. math:: \sigma_\eta^2 = \int_0^\infty S(\Omega)\, d\Omega
+          \quad(\text{over the valid band in practice}).
 
 Per cycle (f = 1/λ [cycle/m]) the same spectrum is S_f(f) = 2π S(2πf)
 (:func:`spectral_density_per_cycle`); a two-sided density is S/2 on (−∞, ∞).
@@ -126,9 +126,9 @@ _N_GRID = 4097
 
 @dataclass(frozen=True)
 class Spectrum:
-    """A one-sided vertical-profile PSD of the form used by the FRA and German spectra.
+    r"""A one-sided vertical-profile PSD of the form used by the FRA and German spectra.
 
-    .. math:: S(\\Omega) = \\frac{A\\, \\Omega_c^2}{(\\Omega^2 + \\Omega_r^2)(\\Omega^2 + \\Omega_c^2)}
+    .. math:: S(\Omega) = \frac{A\, \Omega_c^2}{(\Omega^2 + \Omega_r^2)(\Omega^2 + \Omega_c^2)}
 
     Attributes
     ----------
@@ -176,9 +176,9 @@ class Profile(NamedTuple):
 
 
 def fra_spectrum(track_class: int, k: float = FRA_K) -> Spectrum:
-    """FRA vertical-profile spectrum of a US track class (1 = worst, 6 = best).
+    r"""FRA vertical-profile spectrum of a US track class (1 = worst, 6 = best).
 
-    .. math:: S(\\Omega) = \\frac{k\\, A_v\\, \\Omega_c^2}{\\Omega^2 (\\Omega^2 + \\Omega_c^2)}
+    .. math:: S(\Omega) = \frac{k\, A_v\, \Omega_c^2}{\Omega^2 (\Omega^2 + \Omega_c^2)}
 
     with A_v from :data:`FRA_AV` [cm²·rad/m] (× 10⁻⁴ to m²·rad/m), Ω_c = 0.8245 rad/m
     and S one-sided in m²/(rad/m) (module docstring).
@@ -228,9 +228,9 @@ def fra_spectrum(track_class: int, k: float = FRA_K) -> Spectrum:
 
 
 def german_spectrum(level: str = "low") -> Spectrum:
-    """German high-speed vertical-profile spectrum, low or high disturbance.
+    r"""German high-speed vertical-profile spectrum, low or high disturbance.
 
-    .. math:: S(\\Omega) = \\frac{A_v\\, \\Omega_c^2}{(\\Omega^2 + \\Omega_r^2)(\\Omega^2 + \\Omega_c^2)}
+    .. math:: S(\Omega) = \frac{A_v\, \Omega_c^2}{(\Omega^2 + \Omega_r^2)(\Omega^2 + \Omega_c^2)}
 
     with A_v = 4.032e-7 (low) or 1.080e-6 (high) m²·rad/m, Ω_c = 0.8246 rad/m,
     Ω_r = 0.0206 rad/m; S one-sided in m²/(rad/m).
@@ -311,9 +311,9 @@ def _density(omega, sp: Spectrum):
 
 
 def spectral_density(omega, spectrum: Spectrum):
-    """One-sided spectral density of the vertical profile, S(Ω).
+    r"""One-sided spectral density of the vertical profile, S(Ω).
 
-    .. math:: S(\\Omega) = \\frac{A\\, \\Omega_c^2}{(\\Omega^2 + \\Omega_r^2)(\\Omega^2 + \\Omega_c^2)}
+    .. math:: S(\Omega) = \frac{A\, \Omega_c^2}{(\Omega^2 + \Omega_r^2)(\Omega^2 + \Omega_c^2)}
 
     Parameters
     ----------
@@ -379,12 +379,12 @@ def _antiderivative(omega, sp: Spectrum):
 
 
 def profile_variance(spectrum: Spectrum, band=None) -> float:
-    """Variance of the profile over a band, σ_η² = ∫ S(Ω) dΩ, in closed form.
+    r"""Variance of the profile over a band, σ_η² = ∫ S(Ω) dΩ, in closed form.
 
-    .. math:: \\int \\frac{A \\Omega_c^2\\, d\\Omega}{(\\Omega^2+\\Omega_r^2)(\\Omega^2+\\Omega_c^2)}
-              = \\frac{A\\,\\Omega_c^2}{\\Omega_c^2 - \\Omega_r^2}
-              \\left[\\frac{1}{\\Omega_r}\\arctan\\frac{\\Omega}{\\Omega_r}
-              - \\frac{1}{\\Omega_c}\\arctan\\frac{\\Omega}{\\Omega_c}\\right]
+    .. math:: \int \frac{A \Omega_c^2\, d\Omega}{(\Omega^2+\Omega_r^2)(\Omega^2+\Omega_c^2)}
+              = \frac{A\,\Omega_c^2}{\Omega_c^2 - \Omega_r^2}
+              \left[\frac{1}{\Omega_r}\arctan\frac{\Omega}{\Omega_r}
+              - \frac{1}{\Omega_c}\arctan\frac{\Omega}{\Omega_c}\right]
 
     and, for the FRA form (Ω_r = 0), A [−1/Ω − arctan(Ω/Ω_c)/Ω_c], between the band's ends.
 
@@ -411,12 +411,12 @@ def profile_variance(spectrum: Spectrum, band=None) -> float:
 
 
 def random_profile(spectrum: Spectrum, length, spacing, seed=None, band=None) -> Profile:
-    """A random vertical profile with the given spectrum: sum of cosines by inverse FFT.
+    r"""A random vertical profile with the given spectrum: sum of cosines by inverse FFT.
 
-    .. math:: \\eta(x_j) = \\sum_{k} a_k \\cos(\\Omega_k x_j + \\epsilon_k), \\qquad
-              a_k^2 = 2 \\int_{\\Omega_k - \\Delta\\Omega/2}^{\\Omega_k + \\Delta\\Omega/2} S\\, d\\Omega
-              \\approx 2\\, S(\\Omega_k)\\, \\Delta\\Omega, \\qquad
-              \\Omega_k = k\\, \\Delta\\Omega, \\quad \\Delta\\Omega = \\frac{2\\pi}{N \\Delta x}
+    .. math:: \eta(x_j) = \sum_{k} a_k \cos(\Omega_k x_j + \epsilon_k), \qquad
+              a_k^2 = 2 \int_{\Omega_k - \Delta\Omega/2}^{\Omega_k + \Delta\Omega/2} S\, d\Omega
+              \approx 2\, S(\Omega_k)\, \Delta\Omega, \qquad
+              \Omega_k = k\, \Delta\Omega, \quad \Delta\Omega = \frac{2\pi}{N \Delta x}
 
     over the bins that meet the band (each integral cut to the band, in closed form),
     with independent phases ε_k uniform on [0, 2π) drawn from
@@ -522,10 +522,10 @@ def _h_z(w, h, m, M, zeta):
 
 
 def frequency_response(omega, h, m_nsm, m_track, damping_ratio):
-    """Receptance of the track under the wheel to the profile, H(ω) = z/η, of the linear model.
+    r"""Receptance of the track under the wheel to the profile, H(ω) = z/η, of the linear model.
 
-    .. math:: H(\\omega) = \\frac{m_{NSM}\\, \\omega^2}{h_{TRACK} - M \\omega^2 + i\\, \\Gamma\\, \\omega},
-              \\qquad M = m_{NSM} + m_{TRACK}, \\quad \\Gamma = 2\\zeta\\sqrt{h_{TRACK} M}
+    .. math:: H(\omega) = \frac{m_{NSM}\, \omega^2}{h_{TRACK} - M \omega^2 + i\, \Gamma\, \omega},
+              \qquad M = m_{NSM} + m_{TRACK}, \quad \Gamma = 2\zeta\sqrt{h_{TRACK} M}
 
     from M z'' + Γ z' + h z = −m_NSM η'' with η = e^{iωt}.
 
@@ -569,10 +569,10 @@ def frequency_response(omega, h, m_nsm, m_track, damping_ratio):
 
 
 def force_response(omega, h, m_nsm, m_track, damping_ratio, force="track"):
-    """A force's increment per unit profile, G(ω) = F/η or P/η, of the linear model.
+    r"""A force's increment per unit profile, G(ω) = F/η or P/η, of the linear model.
 
-    .. math:: \\frac{F}{\\eta} = (h_{TRACK} + i\\,\\Gamma\\,\\omega)\\, H(\\omega), \\qquad
-              \\frac{P}{\\eta} = m_{NSM}\\, \\omega^2 \\left(1 + H(\\omega)\\right)
+    .. math:: \frac{F}{\eta} = (h_{TRACK} + i\,\Gamma\,\omega)\, H(\omega), \qquad
+              \frac{P}{\eta} = m_{NSM}\, \omega^2 \left(1 + H(\omega)\right)
 
     with H = z/η (:func:`frequency_response`): the force into the track F = h_TRACK z + Γ ż,
     and the wheel–rail contact force P = −m_NSM (z̈ + η̈), the wheel's mass times its
@@ -675,10 +675,10 @@ def _variance(sp: Spectrum, band, speed, h, m, M, zeta, kind):
 
 
 def load_density(omega, spectrum: Spectrum, speed, h, m_nsm, m_track, damping_ratio, force="track"):
-    """What each wavelength adds to a force's variance: |G(VΩ)|² S(Ω) per rad/m.
+    r"""What each wavelength adds to a force's variance: |G(VΩ)|² S(Ω) per rad/m.
 
-    .. math:: \\frac{d\\sigma_F^2}{d\\Omega} = \\left|\\frac{F}{\\eta}(V\\Omega)\\right|^2 S(\\Omega),
-              \\qquad \\frac{d\\sigma_P^2}{d\\Omega} = \\left|\\frac{P}{\\eta}(V\\Omega)\\right|^2 S(\\Omega)
+    .. math:: \frac{d\sigma_F^2}{d\Omega} = \left|\frac{F}{\eta}(V\Omega)\right|^2 S(\Omega),
+              \qquad \frac{d\sigma_P^2}{d\Omega} = \left|\frac{P}{\eta}(V\Omega)\right|^2 S(\Omega)
 
     the integrand of :func:`load_std` (G of :func:`force_response`).
 
@@ -726,10 +726,10 @@ def load_density(omega, spectrum: Spectrum, speed, h, m_nsm, m_track, damping_ra
 
 
 def deflection_std(spectrum: Spectrum, speed, h, m_nsm, m_track, damping_ratio, band=None):
-    """Standard deviation of the track deflection z under the wheel on a random profile.
+    r"""Standard deviation of the track deflection z under the wheel on a random profile.
 
-    .. math:: \\sigma_z^2 = \\int_{\\Omega_1}^{\\Omega_2}
-              \\left|H(V\\Omega)\\right|^2 S(\\Omega)\\, d\\Omega
+    .. math:: \sigma_z^2 = \int_{\Omega_1}^{\Omega_2}
+              \left|H(V\Omega)\right|^2 S(\Omega)\, d\Omega
 
     (equivalently ∫|H(ω)|² S_t(ω) dω with the time-domain density S_t(ω) = S(ω/V)/V).
 
@@ -772,13 +772,13 @@ def deflection_std(spectrum: Spectrum, speed, h, m_nsm, m_track, damping_ratio, 
 
 
 def load_std(spectrum: Spectrum, speed, h, m_nsm, m_track, damping_ratio, band=None, force="track"):
-    """Standard deviation of a force's dynamic increment on a random profile.
+    r"""Standard deviation of a force's dynamic increment on a random profile.
 
-    .. math:: \\sigma_F^2 = \\int_{\\Omega_1}^{\\Omega_2}
-              \\left|h_{TRACK} + i\\Gamma V\\Omega\\right|^2 \\left|H(V\\Omega)\\right|^2 S(\\Omega)\\, d\\Omega,
-              \\qquad
-              \\sigma_P^2 = \\int_{\\Omega_1}^{\\Omega_2}
-              m_{NSM}^2 (V\\Omega)^4 \\left|1 + H(V\\Omega)\\right|^2 S(\\Omega)\\, d\\Omega
+    .. math:: \sigma_F^2 = \int_{\Omega_1}^{\Omega_2}
+              \left|h_{TRACK} + i\Gamma V\Omega\right|^2 \left|H(V\Omega)\right|^2 S(\Omega)\, d\Omega,
+              \qquad
+              \sigma_P^2 = \int_{\Omega_1}^{\Omega_2}
+              m_{NSM}^2 (V\Omega)^4 \left|1 + H(V\Omega)\right|^2 S(\Omega)\, d\Omega
 
     for the force into the track F = h_TRACK z + Γ ż (``force="track"``) and the wheel–rail
     contact force P = −m_NSM (z̈ + η̈) = m_NSM ω² (z + η) (``force="contact"``);
@@ -913,10 +913,10 @@ def track_deflection(eta, spacing, speed, h, m_nsm, m_track, damping_ratio, *, f
 
 
 def force_increment(eta, spacing, speed, h, m_nsm, m_track, damping_ratio, *, force="track", from_rest=False):
-    """A force's dynamic increment over a sampled profile, in the time domain.
+    r"""A force's dynamic increment over a sampled profile, in the time domain.
 
-    .. math:: F = h_{TRACK}\\, z + \\Gamma\\, \\dot z, \\qquad
-              P = -m_{NSM}(\\ddot z + \\ddot\\eta) = \\frac{m_{NSM}}{M}\\left(F - m_{TRACK}\\,\\ddot\\eta\\right)
+    .. math:: F = h_{TRACK}\, z + \Gamma\, \dot z, \qquad
+              P = -m_{NSM}(\ddot z + \ddot\eta) = \frac{m_{NSM}}{M}\left(F - m_{TRACK}\,\ddot\eta\right)
 
     the force into the track (``force="track"``) and the wheel–rail contact force
     (``force="contact"``), from the state of :func:`track_deflection` (the second form of P
@@ -964,9 +964,9 @@ def force_increment(eta, spacing, speed, h, m_nsm, m_track, damping_ratio, *, fo
 
 
 def confidence(coverage):
-    """Probability that a Gaussian variable lies within ±k_σ σ of its mean.
+    r"""Probability that a Gaussian variable lies within ±k_σ σ of its mean.
 
-    .. math:: P(|X| \\le k_\\sigma\\sigma) = \\operatorname{erf}(k_\\sigma/\\sqrt{2})
+    .. math:: P(|X| \le k_\sigma\sigma) = \operatorname{erf}(k_\sigma/\sqrt{2})
 
     Parameters
     ----------
@@ -988,9 +988,9 @@ def confidence(coverage):
 
 
 def design_load_increment(sigma, coverage):
-    """Statistical design value of a force's dynamic increment, k_σ · σ.
+    r"""Statistical design value of a force's dynamic increment, k_σ · σ.
 
-    .. math:: F_{design} = k_\\sigma\\, \\sigma_F \\quad (\\text{or } k_\\sigma\\, \\sigma_P)
+    .. math:: F_{design} = k_\sigma\, \sigma_F \quad (\text{or } k_\sigma\, \sigma_P)
 
     Parameters
     ----------

@@ -1,4 +1,4 @@
-"""Limits from the standards, as one table, and the geometry that compares a cosine dip with them.
+r"""Limits from the standards, as one table, and the geometry that compares a cosine dip with them.
 
 An engineer who finds a dip asks whether it is acceptable at the line speed. This module
 holds the limits as data — :data:`LIMITS`, one frozen row per value, each with its unit,
@@ -40,22 +40,22 @@ The dip and its sign
 The dip is the paper's cosine of full depth α (the sagitta) over one wavelength, in
 otherwise straight track, downwards positive (symbols as in ``docs/glossary.md``):
 
-.. math:: \\eta(x) = \\frac{\\alpha}{2}\\left(1 - \\cos\\frac{2\\pi x}{\\lambda}\\right),
-          \\quad 0 \\le x \\le \\lambda, \\qquad \\eta = 0 \\text{ elsewhere.}
+.. math:: \eta(x) = \frac{\alpha}{2}\left(1 - \cos\frac{2\pi x}{\lambda}\right),
+          \quad 0 \le x \le \lambda, \qquad \eta = 0 \text{ elsewhere.}
 
 Chord mid-ordinate
 ------------------
 A chord of length L_c whose middle is at x measures the mid-ordinate
 
-.. math:: m(x) = \\eta(x) - \\tfrac{1}{2}\\left[\\eta(x - L_c/2) + \\eta(x + L_c/2)\\right],
+.. math:: m(x) = \eta(x) - \tfrac{1}{2}\left[\eta(x - L_c/2) + \eta(x + L_c/2)\right],
 
 positive when the rail lies below the chord — the sign of 49 CFR 213.65, "profile
 deviation ... (down is positive, up is negative)". Its largest magnitude over every
 position of the chord (213.331 places "the midpoint of the specified chord at the point
 of maximum measurement") is, derived in :func:`chord_midordinate`,
 
-.. math:: \\max_x |m| = \\alpha \\quad (\\lambda \\le L_c), \\qquad
-          \\frac{\\alpha}{2}\\left(1 - \\cos\\frac{\\pi L_c}{\\lambda}\\right) \\quad (\\lambda > L_c),
+.. math:: \max_x |m| = \alpha \quad (\lambda \le L_c), \qquad
+          \frac{\alpha}{2}\left(1 - \cos\frac{\pi L_c}{\lambda}\right) \quad (\lambda > L_c),
 
 always reached with the chord centred on the dip, and always downwards.
 
@@ -956,9 +956,9 @@ def en13848_d1_limit(speed):
 
 
 def wheel_force_limit(speed, static_load):
-    """The EN 14363 / UIC 518 limit of the vertical wheel force.
+    r"""The EN 14363 / UIC 518 limit of the vertical wheel force.
 
-    .. math:: Q_{max,lim} = \\min\\left(90\\ \\text{kN} + Q_0,\\; Q_{cap}(V)\\right)
+    .. math:: Q_{max,lim} = \min\left(90\ \text{kN} + Q_0,\; Q_{cap}(V)\right)
 
     with Q_cap = 200, 190, 180, 170, 160 kN for V ≤ 160, ≤ 200, ≤ 250, ≤ 300, > 300 km/h.
 
@@ -1052,11 +1052,11 @@ def _chord_factor(wavelength, chord):
 
 
 def chord_midordinate(wavelength, sagitta, chord=FRA_CHORDS["62 ft"]):
-    """Largest mid-ordinate of a chord slid over a cosine dip in straight track.
+    r"""Largest mid-ordinate of a chord slid over a cosine dip in straight track.
 
-    .. math:: \\max_x |m(x)| = \\begin{cases} \\alpha & \\lambda \\le L_c \\\\
-              \\dfrac{\\alpha}{2}\\left(1 - \\cos\\dfrac{\\pi L_c}{\\lambda}\\right)
-              & \\lambda > L_c \\end{cases}
+    .. math:: \max_x |m(x)| = \begin{cases} \alpha & \lambda \le L_c \\
+              \dfrac{\alpha}{2}\left(1 - \cos\dfrac{\pi L_c}{\lambda}\right)
+              & \lambda > L_c \end{cases}
 
     with m(x) = η(x) − [η(x − L_c/2) + η(x + L_c/2)]/2 the mid-ordinate of the chord
     whose middle is at x, η the dip (module docstring).
@@ -1110,11 +1110,11 @@ def chord_midordinate(wavelength, sagitta, chord=FRA_CHORDS["62 ft"]):
 
 
 def chord_allowable_sagitta(wavelength, limit, chord=FRA_CHORDS["62 ft"]):
-    """The largest sagitta of a cosine dip whose chord mid-ordinate stays within a limit.
+    r"""The largest sagitta of a cosine dip whose chord mid-ordinate stays within a limit.
 
-    .. math:: \\alpha_{max} = \\frac{m_{lim}}{f(\\lambda, L_c)}, \\qquad
-              f = 1\\ (\\lambda \\le L_c), \\quad
-              \\tfrac{1}{2}(1 - \\cos \\pi L_c/\\lambda)\\ (\\lambda > L_c)
+    .. math:: \alpha_{max} = \frac{m_{lim}}{f(\lambda, L_c)}, \qquad
+              f = 1\ (\lambda \le L_c), \quad
+              \tfrac{1}{2}(1 - \cos \pi L_c/\lambda)\ (\lambda > L_c)
 
     Parameters
     ----------
@@ -1238,11 +1238,11 @@ def _order(order):
 
 
 def filtered_dip(x, wavelength, sagitta, band="D1", order=4):
-    """The dip as a recording car reports it in a wavelength band: the filtered profile.
+    r"""The dip as a recording car reports it in a wavelength band: the filtered profile.
 
-    .. math:: \\eta_f(x) = \\int_{-\\infty}^{\\infty} K(x - x')\\,\\eta(x')\\,dx', \\qquad
-              \\hat K(\\nu) = \\frac{1}{1 + (\\nu_{long}/\\nu)^{2N}}\\;
-              \\frac{1}{1 + (\\nu/\\nu_{short})^{2N}}
+    .. math:: \eta_f(x) = \int_{-\infty}^{\infty} K(x - x')\,\eta(x')\,dx', \qquad
+              \hat K(\nu) = \frac{1}{1 + (\nu_{long}/\nu)^{2N}}\;
+              \frac{1}{1 + (\nu/\nu_{short})^{2N}}
 
     with ν the spatial frequency (cycles per metre), ν_long = 1/λ_long and
     ν_short = 1/λ_short the band's edges, K the filter's kernel.

@@ -14,9 +14,9 @@ __all__ = ["semi_static_load"]
 
 
 def semi_static_load(Q, cant_deficiency, h_cg, gauge):
-    """Semi-static wheel load increment in a curve with cant deficiency (Section 2).
+    r"""Semi-static wheel load increment in a curve with cant deficiency (Section 2).
 
-    .. math:: Q_I = \\frac{2\\, I\\, h_{CG}}{e^2}\\, Q_{wheel}
+    .. math:: Q_I = \frac{2\, I\, h_{CG}}{e^2}\, Q_{wheel}
 
     Parameters
     ----------

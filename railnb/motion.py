@@ -1,4 +1,4 @@
-"""The equation of motion of the wheel under a cosine forcing, Section 3 (Eq. 4–6).
+r"""The equation of motion of the wheel under a cosine forcing, Section 3 (Eq. 4–6).
 
 The wheel (non-suspended mass m_NSM, with the participating track mass m_TRACK
 moving along, M = m_NSM + m_TRACK) on the track spring h_TRACK with a damper Γ,
@@ -6,7 +6,7 @@ driven by a cosine profile of amplitude a, ω = 2πV/λ (Eq. 4 prints a cos ωt,
 height; downward, as railnb counts the profile η and z, it is η = a(1 − cos ωt), so that
 −m_NSM η̈ is the right-hand side below):
 
-.. math:: M \\ddot z + \\Gamma \\dot z + h_{TRACK}\\, z = -m_{NSM}\\, a\\, \\omega^2 \\cos\\omega t
+.. math:: M \ddot z + \Gamma \dot z + h_{TRACK}\, z = -m_{NSM}\, a\, \omega^2 \cos\omega t
 
 (Eq. 5 prints m_NSM on the left; Section 4 adds m_TRACK to it, Eq. 7, and railnb
 uses M throughout: the track mass moves with the track deflection z, while only the
@@ -29,7 +29,7 @@ Normalised form
 With μ = ωt/2π = t/T₁, n = ω_n/ω and y = (M/m_NSM)·z/(2a) — the scaling of Section 4,
 where a cosine dip of depth α is a = α/2 — the equation becomes
 
-.. math:: y'' + 2\\zeta (2\\pi n)\\, y' + (2\\pi n)^2 y = -2\\pi^2 \\cos 2\\pi\\mu,
+.. math:: y'' + 2\zeta (2\pi n)\, y' + (2\pi n)^2 y = -2\pi^2 \cos 2\pi\mu,
 
 and at ζ = 0 its solution from rest is the paper's Eq. (10).
 
@@ -70,9 +70,9 @@ __all__ = [
 
 
 def damping_ratio(gamma, h, m_nsm, m_track):
-    """Damping ratio of the wheel on the track.
+    r"""Damping ratio of the wheel on the track.
 
-    .. math:: \\zeta = \\frac{\\Gamma}{2\\sqrt{h_{TRACK}(m_{NSM} + m_{TRACK})}}
+    .. math:: \zeta = \frac{\Gamma}{2\sqrt{h_{TRACK}(m_{NSM} + m_{TRACK})}}
 
     Parameters
     ----------
@@ -109,10 +109,10 @@ def _zeta(z):
 
 
 def magnification(n, damping_ratio, mass_ratio=1.0):
-    """The steady-state factor B of Eq. (6), signed as the forcing −m a ω² cos ωt makes it.
+    r"""The steady-state factor B of Eq. (6), signed as the forcing −m a ω² cos ωt makes it.
 
-    .. math:: B = -\\frac{m_{NSM}}{M}\\,
-              \\frac{1}{\\sqrt{(n^2 - 1)^2 + (2\\zeta n)^2}}, \\qquad n = \\frac{\\omega_n}{\\omega}
+    .. math:: B = -\frac{m_{NSM}}{M}\,
+              \frac{1}{\sqrt{(n^2 - 1)^2 + (2\zeta n)^2}}, \qquad n = \frac{\omega_n}{\omega}
 
     (the textbook form in the forcing over the natural frequency, ω/ω_n = 1/n).
 
@@ -147,10 +147,10 @@ def magnification(n, damping_ratio, mass_ratio=1.0):
 
 
 def phase(n, damping_ratio):
-    """The phase lag φ of the steady state behind the forcing, Eq. (6).
+    r"""The phase lag φ of the steady state behind the forcing, Eq. (6).
 
-    .. math:: \\varphi = \\operatorname{atan2}(2\\zeta n,\\; n^2 - 1) \\in [0, \\pi],
-              \\qquad n = \\frac{\\omega_n}{\\omega}
+    .. math:: \varphi = \operatorname{atan2}(2\zeta n,\; n^2 - 1) \in [0, \pi],
+              \qquad n = \frac{\omega_n}{\omega}
 
     Parameters
     ----------
@@ -266,12 +266,12 @@ def transient(t, speed, wavelength, amplitude, damping_ratio, h, m_nsm, m_track)
 
 
 def transient_constants(n, damping_ratio, mass_ratio=1.0):
-    """Amplitude and phase of the transient of Eq. (6), per unit profile amplitude a.
+    r"""Amplitude and phase of the transient of Eq. (6), per unit profile amplitude a.
 
-    .. math:: z_{tr} = A\\, e^{-\\zeta\\omega_n t}\\,
-              \\sin\\left(\\omega_n\\sqrt{1-\\zeta^2}\\, t - \\psi\\right), \\qquad
-              A \\sin\\psi = a B \\cos\\varphi, \\quad
-              A \\cos\\psi = -a B\\, \\frac{\\sin\\varphi / n + \\zeta\\cos\\varphi}{\\sqrt{1 - \\zeta^2}}
+    .. math:: z_{tr} = A\, e^{-\zeta\omega_n t}\,
+              \sin\left(\omega_n\sqrt{1-\zeta^2}\, t - \psi\right), \qquad
+              A \sin\psi = a B \cos\varphi, \quad
+              A \cos\psi = -a B\, \frac{\sin\varphi / n + \zeta\cos\varphi}{\sqrt{1 - \zeta^2}}
 
     from z_tr(0) = −a B cos φ and ż_tr(0) = −a B ω sin φ (the transient cancels the steady
     state at rest; ω/ω_n = 1/n).

@@ -422,11 +422,11 @@ class Case(CaseStudy):
 
 def build_case(rail="60E1", sleeper="concrete mono-block", pad="medium", ballast="good", subgrade="good",
                vehicle="high-speed trainset", sleeper_share=1.0):
-    """Build a case from presets, with the attributes the dashboards read from CASE_STUDY.
+    r"""Build a case from presets, with the attributes the dashboards read from CASE_STUDY.
 
-    .. math:: \\frac{1}{\\rho} = \\frac{1}{\\rho_{pad}} + \\frac{1}{\\rho_{sleeper}}
-              + \\frac{1}{\\rho_{ballast}} + \\frac{1}{\\rho_{subgrade}}, \\qquad
-              m_0 = m_{rail} + \\mathrm{sleeper\\ share}\\cdot\\frac{m_{sleeper}/2}{\\ell},
+    .. math:: \frac{1}{\rho} = \frac{1}{\rho_{pad}} + \frac{1}{\rho_{sleeper}}
+              + \frac{1}{\rho_{ballast}} + \frac{1}{\rho_{subgrade}}, \qquad
+              m_0 = m_{rail} + \mathrm{sleeper\ share}\cdot\frac{m_{sleeper}/2}{\ell},
 
     and h_TRACK, m_TRACK by Eq. (8) from ρ, E, J, ℓ and m₀.
 

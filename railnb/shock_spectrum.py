@@ -1,12 +1,12 @@
-"""The shock response spectrum of the cosine defect: the peaks on it, after it, and overall.
+r"""The shock response spectrum of the cosine defect: the peaks on it, after it, and overall.
 
 Beyond the paper, which stops at the end of the defect (μ = 1) and at ζ = 0. The
 wheel crosses the dip (α/2)(1 − cos 2πμ) in the normalised damped equation of
 :func:`railnb.defect.passage`,
 
-.. math:: y'' + 2\\zeta (2\\pi n)\\, y' + (2\\pi n)^2 y =
-          \\begin{cases} -2\\pi^2 \\cos 2\\pi\\mu & 0 \\le \\mu \\le 1 \\\\
-          0 & \\mu > 1, \\end{cases}
+.. math:: y'' + 2\zeta (2\pi n)\, y' + (2\pi n)^2 y =
+          \begin{cases} -2\pi^2 \cos 2\pi\mu & 0 \le \mu \le 1 \\
+          0 & \mu > 1, \end{cases}
 
 and the shock response spectrum collects, for every frequency ratio n = T₁/T_n
 (and damping ratio ζ), three numbers of each sign:
@@ -22,7 +22,7 @@ The residual peak
 After the defect the wheel rings from y₁ = y(1), v₁ = y'(1). Undamped, the ringing
 has the constant amplitude
 
-.. math:: A = \\sqrt{y_1^2 + \\left(\\frac{v_1}{2\\pi n}\\right)^2},
+.. math:: A = \sqrt{y_1^2 + \left(\frac{v_1}{2\pi n}\right)^2},
 
 so the residual peaks are ±A. With 0 < ζ < 1 the free vibration is a damped
 sinusoid, and so is its slope, y'(τ) = e^{−ζωτ}(v₁ cos ω_dτ + (a/ω_d) sin ω_dτ) with
@@ -159,10 +159,10 @@ def _primary(n, zeta, sign, kernel=None, extra=()):
 
 
 def primary_peaks(n, damping_ratio=0.0):
-    """The extremes of y while the wheel is on the defect (the primary shock spectrum).
+    r"""The extremes of y while the wheel is on the defect (the primary shock spectrum).
 
-    .. math:: y^{+}_{prim}(n, \\zeta) = \\max_{0 \\le \\mu \\le 1} y(\\mu), \\qquad
-              y^{-}_{prim}(n, \\zeta) = \\min_{0 \\le \\mu \\le 1} y(\\mu)
+    .. math:: y^{+}_{prim}(n, \zeta) = \max_{0 \le \mu \le 1} y(\mu), \qquad
+              y^{-}_{prim}(n, \zeta) = \min_{0 \le \mu \le 1} y(\mu)
 
     with y the damped passage (:func:`railnb.defect.passage`).
 
@@ -223,10 +223,10 @@ def _residual(n, zeta, start=None):
 
 
 def residual_peaks(n, damping_ratio=0.0):
-    """The extremes of the free vibration after the defect (the residual shock spectrum).
+    r"""The extremes of the free vibration after the defect (the residual shock spectrum).
 
-    .. math:: y^{+}_{res}(n, \\zeta) = \\max_{\\mu \\ge 1} y(\\mu), \\qquad
-              y^{-}_{res}(n, \\zeta) = \\min_{\\mu \\ge 1} y(\\mu)
+    .. math:: y^{+}_{res}(n, \zeta) = \max_{\mu \ge 1} y(\mu), \qquad
+              y^{-}_{res}(n, \zeta) = \min_{\mu \ge 1} y(\mu)
 
     Parameters
     ----------
@@ -264,9 +264,9 @@ def residual_peaks(n, damping_ratio=0.0):
 
 
 def residual_amplitude(n):
-    """Amplitude of the undamped free vibration after the defect.
+    r"""Amplitude of the undamped free vibration after the defect.
 
-    .. math:: A(n) = \\sqrt{y(1, n)^2 + \\left(\\frac{y'(1, n)}{2\\pi n}\\right)^2}
+    .. math:: A(n) = \sqrt{y(1, n)^2 + \left(\frac{y'(1, n)}{2\pi n}\right)^2}
 
     with y and y' from Eq. (10) at the end of the defect.
 
@@ -297,9 +297,9 @@ def residual_amplitude(n):
 
 
 def shock_spectrum(n, damping_ratio=0.0):
-    """The shock response spectrum of the cosine defect: primary, residual and overall.
+    r"""The shock response spectrum of the cosine defect: primary, residual and overall.
 
-    .. math:: y^{\\pm}_{all} = \\pm\\max\\left(\\pm y^{\\pm}_{prim},\\; \\pm y^{\\pm}_{res}\\right)
+    .. math:: y^{\pm}_{all} = \pm\max\left(\pm y^{\pm}_{prim},\; \pm y^{\pm}_{res}\right)
 
     Parameters
     ----------
@@ -329,9 +329,9 @@ def shock_spectrum(n, damping_ratio=0.0):
 
 
 def residual_excess(n, damping_ratio=0.0):
-    """How far the ringing after the defect exceeds the peak on it.
+    r"""How far the ringing after the defect exceeds the peak on it.
 
-    .. math:: \\Delta y(n, \\zeta) = y^{+}_{res} - y^{+}_{prim}
+    .. math:: \Delta y(n, \zeta) = y^{+}_{res} - y^{+}_{prim}
 
     Parameters
     ----------
@@ -562,11 +562,11 @@ def primary_force_peak(n, damping_ratio=0.0, mass_ratio=1.0, force="contact"):
 
 
 def force_spectrum(n, damping_ratio=0.0, mass_ratio=1.0, force="contact"):
-    """The shock spectrum of a force: its extremes on the defect, after it, and overall.
+    r"""The shock spectrum of a force: its extremes on the defect, after it, and overall.
 
-    .. math:: \\frac{P}{F_0} = \\frac{m_{NSM}}{M}\\left(y + \\frac{\\zeta}{\\pi n}\\, y'\\right)
-              - \\frac{m_{TRACK}}{M}\\,\\frac{c(\\mu)}{2 n^2}, \\qquad
-              \\frac{F}{F_0} = y + \\frac{\\zeta}{\\pi n}\\, y'
+    .. math:: \frac{P}{F_0} = \frac{m_{NSM}}{M}\left(y + \frac{\zeta}{\pi n}\, y'\right)
+              - \frac{m_{TRACK}}{M}\,\frac{c(\mu)}{2 n^2}, \qquad
+              \frac{F}{F_0} = y + \frac{\zeta}{\pi n}\, y'
 
     in units of F₀ = α·m_NSM·ω_n² (:func:`railnb.defect.contact_force`,
     :func:`railnb.defect.track_force`; M = m_NSM + m_TRACK, c = cos 2πμ on the

@@ -56,9 +56,9 @@ def _beam(E, J, rho, spacing):
 
 
 def total_stiffness(layers):
-    """Static stiffness of the track's layers in series, Eq. (3).
+    r"""Static stiffness of the track's layers in series, Eq. (3).
 
-    .. math:: \\frac{1}{\\rho_{total}} = \\sum_{i=1}^{v} \\frac{1}{\\rho_i}
+    .. math:: \frac{1}{\rho_{total}} = \sum_{i=1}^{v} \frac{1}{\rho_i}
 
     Parameters
     ----------
@@ -102,9 +102,9 @@ def total_stiffness(layers):
 
 
 def characteristic_length(E, J, rho, spacing):
-    """Zimmermann's characteristic length of the rail on its supports.
+    r"""Zimmermann's characteristic length of the rail on its supports.
 
-    .. math:: L = \\left(\\frac{4 E J \\ell}{\\rho}\\right)^{1/4}
+    .. math:: L = \left(\frac{4 E J \ell}{\rho}\right)^{1/4}
 
     Parameters
     ----------
@@ -136,11 +136,11 @@ def _length(E, J, rho, spacing):
 
 
 def static_reaction_ratio(E, J, rho, spacing):
-    """Share of the wheel load carried by the sleeper under the wheel, Eq. (2).
+    r"""Share of the wheel load carried by the sleeper under the wheel, Eq. (2).
 
-    .. math:: \\bar{A} = \\frac{R_{stat}}{Q_{wheel}}
-              = \\frac{1}{2\\sqrt{2}} \\left(\\frac{\\ell^3 \\rho}{E J}\\right)^{1/4}
-              = \\frac{\\ell}{2 L}
+    .. math:: \bar{A} = \frac{R_{stat}}{Q_{wheel}}
+              = \frac{1}{2\sqrt{2}} \left(\frac{\ell^3 \rho}{E J}\right)^{1/4}
+              = \frac{\ell}{2 L}
 
     Parameters
     ----------
@@ -180,11 +180,11 @@ def _ratio(E, J, rho, spacing):
 
 
 def static_deflection(Q, E, J, rho, spacing):
-    """Static deflection of the rail under the wheel (the case study's z_static).
+    r"""Static deflection of the rail under the wheel (the case study's z_static).
 
-    .. math:: z_{static} = \\frac{Q_{wheel}}{2\\sqrt{2}}
-              \\left(\\frac{\\ell^3}{E J \\rho^3}\\right)^{1/4}
-              = \\frac{\\bar{A}\\, Q_{wheel}}{\\rho} = \\frac{Q_{wheel}}{h_{TRACK}}
+    .. math:: z_{static} = \frac{Q_{wheel}}{2\sqrt{2}}
+              \left(\frac{\ell^3}{E J \rho^3}\right)^{1/4}
+              = \frac{\bar{A}\, Q_{wheel}}{\rho} = \frac{Q_{wheel}}{h_{TRACK}}
 
     Parameters
     ----------
@@ -217,12 +217,12 @@ def static_deflection(Q, E, J, rho, spacing):
 
 
 def deflection_line(x, Q, E, J, rho, spacing):
-    """Deflection of the rail along the track under one wheel (Zimmermann, Eq. 1).
+    r"""Deflection of the rail along the track under one wheel (Zimmermann, Eq. 1).
 
     The solution of Eq. (1) for a point load on a Winkler foundation k = ρ/ℓ:
 
-    .. math:: w(x) = z_{static}\\, e^{-|x|/L}
-              \\left(\\cos\\frac{|x|}{L} + \\sin\\frac{|x|}{L}\\right)
+    .. math:: w(x) = z_{static}\, e^{-|x|/L}
+              \left(\cos\frac{|x|}{L} + \sin\frac{|x|}{L}\right)
 
     The reaction of a sleeper at x is ρ·w(x); at x = 0 it is Ā·Q (Eq. 2). (The paper
     writes y for this line; railnb keeps y for the normalised deflection of Eq. 10.)
@@ -262,11 +262,11 @@ def deflection_line(x, Q, E, J, rho, spacing):
 
 
 def dynamic_stiffness(E, J, rho, spacing):
-    """Dynamic stiffness of the track under the wheel, h_TRACK, Eq. (8).
+    r"""Dynamic stiffness of the track under the wheel, h_TRACK, Eq. (8).
 
-    .. math:: h_{TRACK} = 2\\sqrt{2}\\,
-              \\left(\\frac{E J \\rho_{total}^3}{\\ell^3}\\right)^{1/4}
-              = \\frac{\\rho_{total}}{\\bar{A}} = 2 k L
+    .. math:: h_{TRACK} = 2\sqrt{2}\,
+              \left(\frac{E J \rho_{total}^3}{\ell^3}\right)^{1/4}
+              = \frac{\rho_{total}}{\bar{A}} = 2 k L
 
     Parameters
     ----------
@@ -290,10 +290,10 @@ def dynamic_stiffness(E, J, rho, spacing):
 
 
 def participating_mass(m0, E, J, rho, spacing):
-    """Track mass that moves with the wheel, m_TRACK, Eq. (8).
+    r"""Track mass that moves with the wheel, m_TRACK, Eq. (8).
 
-    .. math:: m_{TRACK} = 2\\sqrt{2}\\, m_0
-              \\left(\\frac{E J \\ell}{\\rho_{total}}\\right)^{1/4} = 2 m_0 L
+    .. math:: m_{TRACK} = 2\sqrt{2}\, m_0
+              \left(\frac{E J \ell}{\rho_{total}}\right)^{1/4} = 2 m_0 L
 
     Parameters
     ----------
@@ -324,9 +324,9 @@ def participating_mass(m0, E, J, rho, spacing):
 
 
 def natural_period(h, m_nsm, m_track):
-    """Natural period of the unsprung mass on the track, T_n (Section 4).
+    r"""Natural period of the unsprung mass on the track, T_n (Section 4).
 
-    .. math:: T_n = 2\\pi \\sqrt{\\frac{m_{NSM} + m_{TRACK}}{h_{TRACK}}}
+    .. math:: T_n = 2\pi \sqrt{\frac{m_{NSM} + m_{TRACK}}{h_{TRACK}}}
 
     Parameters
     ----------

@@ -1,26 +1,26 @@
-"""A constant load moving on an infinite rail on a viscoelastic Winkler foundation.
+r"""A constant load moving on an infinite rail on a viscoelastic Winkler foundation.
 
 The rail is an Euler–Bernoulli beam (bending stiffness EJ, mass m per metre) on a
 continuous foundation of stiffness k and viscous damping c per metre of rail; a load
 P moves along it at constant speed V. With w positive **downwards** (as
 :func:`railnb.track.deflection_line`),
 
-.. math:: E J\\, \\frac{\\partial^4 w}{\\partial x^4} + m\\, \\frac{\\partial^2 w}{\\partial t^2}
-          + c\\, \\frac{\\partial w}{\\partial t} + k\\, w = P\\, \\delta(x - V t).
+.. math:: E J\, \frac{\partial^4 w}{\partial x^4} + m\, \frac{\partial^2 w}{\partial t^2}
+          + c\, \frac{\partial w}{\partial t} + k\, w = P\, \delta(x - V t).
 
 In the frame moving with the load, r = x − Vt (r > 0 ahead of the load, r < 0
 behind it), the steady state solves
 
-.. math:: E J\\, w'''' + m V^2 w'' - c V w' + k w = P\\, \\delta(r),
+.. math:: E J\, w'''' + m V^2 w'' - c V w' + k w = P\, \delta(r),
 
 whose solutions e^{sr} have the characteristic quartic
 EJ s⁴ + mV² s² − cV s + k = 0. Scaled by Zimmermann's wavenumber
 β = (k/(4EJ))^(1/4) (ξ = βr, s = βσ) it depends on two numbers only:
 
-.. math:: \\sigma^4 + 4v^2\\sigma^2 - 8\\zeta_W v\\,\\sigma + 4 = 0, \\qquad
-          v = \\frac{V}{c_{cr}}\\ (\\text{Frýba's}\\ \\alpha), \\quad
-          c_{cr} = \\left(\\frac{4 k E J}{m^2}\\right)^{1/4}, \\quad
-          \\zeta_W = \\frac{c}{2\\sqrt{k m}},
+.. math:: \sigma^4 + 4v^2\sigma^2 - 8\zeta_W v\,\sigma + 4 = 0, \qquad
+          v = \frac{V}{c_{cr}}\ (\text{Frýba's}\ \alpha), \quad
+          c_{cr} = \left(\frac{4 k E J}{m^2}\right)^{1/4}, \quad
+          \zeta_W = \frac{c}{2\sqrt{k m}},
 
 and w = w_st · u(ξ; v, ζ_W) with the static deflection under the load
 w_st = P/(8EJβ³) = Pβ/(2k) (:func:`deflection` gives the closed form of u).
@@ -44,7 +44,7 @@ The quartic has no cubic term, so it splits exactly into the two roots that deca
 ahead (Re σ < 0) and the two that decay behind (Re σ > 0):
 (σ² + √U σ + q₊)(σ² − √U σ + q₋). U ≥ 0 and D = U − 4(1 − v²) ≥ 0 solve
 
-.. math:: U\\, D\\, (D + 8) = 64\\, \\zeta_W^2 v^2,
+.. math:: U\, D\, (D + 8) = 64\, \zeta_W^2 v^2,
 
 a cubic with positive coefficients in the smaller of U and D, solved by Newton's
 method from above (monotone, to a few ulps); then t = √(D(D + 8)),
@@ -110,9 +110,9 @@ def _beam(E, J, rail_mass, foundation_modulus):
 
 
 def critical_speed(E, J, rail_mass, foundation_modulus):
-    """The track critical speed of a rail on a Winkler foundation.
+    r"""The track critical speed of a rail on a Winkler foundation.
 
-    .. math:: c_{cr} = \\left(\\frac{4 k E J}{m^2}\\right)^{1/4}
+    .. math:: c_{cr} = \left(\frac{4 k E J}{m^2}\right)^{1/4}
 
     The lowest phase speed of a bending wave in the rail on its foundation; an
     undamped load moving at c_cr has no bounded steady state (module docstring).
@@ -157,15 +157,15 @@ def critical_speed(E, J, rail_mass, foundation_modulus):
 
 
 def deflection(r, speed, load, E, J, rail_mass, foundation_modulus, foundation_damping=0.0):
-    """Steady-state deflection of the rail under a load moving at constant speed.
+    r"""Steady-state deflection of the rail under a load moving at constant speed.
 
     With ξ = βr, β = (k/(4EJ))^(1/4), w_st = P/(8EJβ³) = Pβ/(2k) and the numbers
     U, D, t, q₊, q₋ of the module docstring (a = √U/2, Δ = t² + 2U(D + 4)):
 
-    .. math:: w(r) = \\frac{8\\, w_{st}}{\\Delta}\\; e^{-a|\\xi|}
-              \\left[(U \\mp t)\\, \\frac{\\sinh \\delta_\\pm |\\xi|}{\\delta_\\pm}
-              + 2\\sqrt{U}\\, \\cosh \\delta_\\pm |\\xi| \\right],
-              \\qquad \\delta_\\pm^2 = \\frac{U}{4} - q_\\pm,
+    .. math:: w(r) = \frac{8\, w_{st}}{\Delta}\; e^{-a|\xi|}
+              \left[(U \mp t)\, \frac{\sinh \delta_\pm |\xi|}{\delta_\pm}
+              + 2\sqrt{U}\, \cosh \delta_\pm |\xi| \right],
+              \qquad \delta_\pm^2 = \frac{U}{4} - q_\pm,
 
     upper signs ahead of the load (r ≥ 0), lower signs behind it (r ≤ 0); for
     δ² < 0, sinh δ|ξ|/δ = sin ω|ξ|/ω and cosh δ|ξ| = cos ω|ξ| with ω² = −δ².
@@ -263,11 +263,11 @@ def deflection(r, speed, load, E, J, rail_mass, foundation_modulus, foundation_d
 
 
 def dynamic_amplification(speed_ratio, damping_ratio):
-    """The largest deflection of the rail under a moving load, over the static one.
+    r"""The largest deflection of the rail under a moving load, over the static one.
 
-    .. math:: A(v, \\zeta_W) = \\frac{\\max_r |w(r)|}{w_{st}}
-              = \\max_\\xi |u(\\xi; v, \\zeta_W)|, \\qquad
-              v = \\frac{V}{c_{cr}}\\ (\\text{Frýba's}\\ \\alpha), \\quad \\zeta_W = \\frac{c}{2\\sqrt{k m}}
+    .. math:: A(v, \zeta_W) = \frac{\max_r |w(r)|}{w_{st}}
+              = \max_\xi |u(\xi; v, \zeta_W)|, \qquad
+              v = \frac{V}{c_{cr}}\ (\text{Frýba's}\ \alpha), \quad \zeta_W = \frac{c}{2\sqrt{k m}}
 
     Why two numbers suffice: put ξ = βr and w = w_st u(ξ), with β = (k/(4EJ))^(1/4)
     and w_st = Pβ/(2k), into EJ w'''' + mV² w'' − cV w' + k w = P δ(r). Then
@@ -275,7 +275,7 @@ def dynamic_amplification(speed_ratio, damping_ratio):
     EJβ⁴ = k/4, mV²β²/k = mV²/(2√(kEJ)) = V²/c_cr² = v² and, since c_cr β = √(k/m),
     cVβ/k = 2 · c/(2√(km)) · Vβ√(m/k) = 2ζ_Wv:
 
-    .. math:: u'''' + 4v^2 u'' - 8\\zeta_W v\\, u' + 4u = 8\\, \\delta(\\xi).
+    .. math:: u'''' + 4v^2 u'' - 8\zeta_W v\, u' + 4u = 8\, \delta(\xi).
 
     E, J, m, k, c and P enter u only through v and ζ_W, so A does too.
 
@@ -322,10 +322,10 @@ def dynamic_amplification(speed_ratio, damping_ratio):
 
 
 def peak_position(speed_ratio, damping_ratio):
-    """Where the rail deflects most under a moving load, relative to the load.
+    r"""Where the rail deflects most under a moving load, relative to the load.
 
-    .. math:: \\xi^* = \\beta\\, r^* = \\arg\\max_\\xi |u(\\xi; v, \\zeta_W)|, \\qquad
-              \\beta = \\left(\\frac{k}{4 E J}\\right)^{1/4}
+    .. math:: \xi^* = \beta\, r^* = \arg\max_\xi |u(\xi; v, \zeta_W)|, \qquad
+              \beta = \left(\frac{k}{4 E J}\right)^{1/4}
 
     Parameters
     ----------
