@@ -1150,9 +1150,37 @@ def _band_speed(rule, value, band=None):
 LOWPASS_OVERSHOOT = 1.25
 
 
+_TABLE_STEP = 0.005  # the spectrum table's ratio between neighbouring n, minus one
+_TABLE_N = (0.02, defect.N_MAX)
+#: The band around a limit within which a speed scan evaluates the spectrum exactly instead of
+#: reading the table: the table's interpolation is within 1 % (tested), half of it. [-]
+_TABLE_BAND = 0.02
+
+
+@lru_cache(maxsize=32)
+def _spectrum_table(zeta, ratio):
+    """log n, log max P/F₀ and log |min P/F₀| of the contact force on a fine geometric grid of
+    n (kept per track: a speed scan, and a screening of many dips, read it)."""
+    log_n = np.arange(np.log(_TABLE_N[0]), np.log(_TABLE_N[1]) + 1e-12, np.log1p(_TABLE_STEP))
+    spectrum = shock_spectrum.force_spectrum(np.exp(log_n), zeta, ratio)
+    table = (log_n, np.log(spectrum.overall_max), np.log(-spectrum.overall_min))
+    for values in table:
+        values.setflags(write=False)
+    return table
+
+
+def _from_table(n, zeta, ratio):
+    """max P/F₀ and min P/F₀ at ``n`` interpolated in the table (log–log): within 1 % (tested)."""
+    log_n, log_top, log_low = _spectrum_table(zeta, ratio)
+    x = np.log(n)
+    return np.exp(np.interp(x, log_n, log_top)), -np.exp(np.interp(x, log_n, log_low))
+
+
 def _dynamics(lam, alpha, speeds, case, m_nsm, outer, inner, Q, zeta, model, reading, period, scale, ratio):
     """Whether the force (outer wheel) and lift-off (inner wheel) pass at each speed of
-    ``speeds`` [m/s]: the paper's model vectorised where it holds, the beam model run elsewhere."""
+    ``speeds`` [m/s]: the paper's model where it holds — read off the spectrum table, and
+    evaluated exactly wherever the table's value lies within :data:`_TABLE_BAND` of a limit —
+    and the beam model run elsewhere."""
     speeds = np.asarray(speeds, dtype=float)
     n = lam / (speeds * period)
     limit = np.asarray(limits.wheel_force_limit(speeds, Q).value, dtype=float) * np.ones_like(speeds)
@@ -1160,25 +1188,42 @@ def _dynamics(lam, alpha, speeds, case, m_nsm, outer, inner, Q, zeta, model, rea
     quasi = n > defect.N_MAX
     ok[quasi] = outer <= limit[quasi]
     beam = np.array([_which_model(x, model)[0] == "beam" for x in n]) & ~quasi
-    paper = ~beam & ~quasi
-    if paper.any():
-        spectrum = shock_spectrum.force_spectrum(n[paper], zeta, ratio)
-        top, low = np.atleast_1d(spectrum.overall_max), np.atleast_1d(spectrum.overall_min)
-        force = outer + alpha * scale * top
-        good = (alpha * scale * -low <= inner) & (force <= limit[paper])
-        if reading != "unfiltered":
-            near = outer + alpha * scale * top * LOWPASS_OVERSHOOT > limit[paper]
-            for i in np.flatnonzero(near):
-                top_f = shock_spectrum.lowpassed_force_extremes(float(n[paper][i]), zeta, ratio,
-                                                                shock_spectrum.LOWPASS_CUTOFF * period)[0]
-                filtered = outer + alpha * scale * float(top_f) <= limit[paper][i]
-                unfiltered = force[i] <= limit[paper][i]
-                both = filtered if reading == "filtered" else (filtered and unfiltered)
-                good[i] = both and alpha * scale * -low[i] <= inner
-            if reading == "filtered":
-                far = ~near
-                good[far] = alpha * scale * -low[far] <= inner
-        ok[paper] = good
+    paper = np.flatnonzero(~beam & ~quasi)
+    if paper.size:
+        exact = np.ones(paper.size, dtype=bool)
+        tabled = n[paper] >= _TABLE_N[0]
+        if tabled.any():
+            top, low = _from_table(n[paper][tabled], zeta, ratio)
+            force, fall, lim = outer + alpha * scale * top, alpha * scale * -low, limit[paper][tabled]
+            factor = 1.0 if reading == "unfiltered" else LOWPASS_OVERSHOOT
+            sure_pass = (force - outer) * factor + outer <= (1 - _TABLE_BAND) * lim
+            sure_pass &= fall <= (1 - _TABLE_BAND) * inner
+            sure_fail = fall >= (1 + _TABLE_BAND) * inner
+            if reading != "filtered":  # the unfiltered peak alone fails the strictest reading
+                sure_fail |= force >= (1 + _TABLE_BAND) * lim
+            where = np.flatnonzero(tabled)
+            ok[paper[where[sure_pass]]] = True
+            ok[paper[where[sure_fail]]] = False
+            exact[where[sure_pass | sure_fail]] = False
+        index = paper[exact]
+        if index.size:
+            spectrum = shock_spectrum.force_spectrum(n[index], zeta, ratio)
+            top, low = np.atleast_1d(spectrum.overall_max), np.atleast_1d(spectrum.overall_min)
+            force = outer + alpha * scale * top
+            good = (alpha * scale * -low <= inner) & (force <= limit[index])
+            if reading != "unfiltered":
+                near = outer + alpha * scale * top * LOWPASS_OVERSHOOT > limit[index]
+                for i in np.flatnonzero(near):
+                    top_f = shock_spectrum.lowpassed_force_extremes(float(n[index][i]), zeta, ratio,
+                                                                    shock_spectrum.LOWPASS_CUTOFF * period)[0]
+                    filtered = outer + alpha * scale * float(top_f) <= limit[index][i]
+                    unfiltered = force[i] <= limit[index][i]
+                    both = filtered if reading == "filtered" else (filtered and unfiltered)
+                    good[i] = both and alpha * scale * -low[i] <= inner
+                if reading == "filtered":
+                    far = ~near
+                    good[far] = alpha * scale * -low[far] <= inner
+            ok[index] = good
     for i in np.flatnonzero(beam):
         p_out = _beam_passage(case, outer, m_nsm, float(speeds[i]), lam, alpha)
         p_in = p_out if outer == inner else _beam_passage(case, inner, m_nsm, float(speeds[i]), lam, alpha)

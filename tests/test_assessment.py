@@ -459,3 +459,27 @@ def test_allowable_speed_reports_a_window_above_it_not_offers_it():
     assert any("pass again" in note for note in s.notes)
     a, b = s.windows[0]
     assert assessment.assess(3.0, 0.004, 0.5 * (a + b), TRAINSET).acceptable
+
+
+def test_the_spectrum_table_a_speed_scan_reads_is_within_its_band():
+    # the table's log-log interpolation against the exact spectrum, between its nodes
+    rng = np.random.default_rng(5)
+    for zeta, r in ((0.0, 0.7), (0.1, 0.5), (0.3, 1.0)):
+        n = np.exp(rng.uniform(np.log(0.02), np.log(900.0), 400))
+        top, low = assessment._from_table(n, zeta, r)
+        exact = shock_spectrum.force_spectrum(n, zeta, r)
+        assert np.max(np.abs(top / exact.overall_max - 1)) < 0.01 < 0.5 * assessment._TABLE_BAND
+        assert np.max(np.abs(low / exact.overall_min - 1)) < 0.01
+
+
+def test_a_speed_scan_through_the_table_gives_the_exact_scan_s_speed():
+    # the table only decides speeds far from a limit: the allowable speed is the exact one's
+    for lam, alpha, zeta in ((5.0, 0.012, 0.0), (8.0, 0.02, 0.1), (2.5, 0.003, 0.05)):
+        fast = assessment.allowable_speed(lam, alpha, damping_ratio=zeta, model="paper")
+        band = assessment._TABLE_BAND
+        try:
+            assessment._TABLE_BAND = np.inf  # every speed evaluated exactly
+            exact = assessment.allowable_speed(lam, alpha, damping_ratio=zeta, model="paper")
+        finally:
+            assessment._TABLE_BAND = band
+        assert fast.speed == exact.speed and fast.governed_by == exact.governed_by
