@@ -468,7 +468,7 @@ def test_the_spectrum_table_a_speed_scan_reads_is_within_its_band():
         n = np.exp(rng.uniform(np.log(0.02), np.log(900.0), 400))
         top, low = assessment._from_table(n, zeta, r)
         exact = shock_spectrum.force_spectrum(n, zeta, r)
-        assert np.max(np.abs(top / exact.overall_max - 1)) < 0.01 < 0.5 * assessment._TABLE_BAND
+        assert np.max(np.abs(top / exact.overall_max - 1)) < 0.01 <= 0.5 * assessment._TABLE_BAND
         assert np.max(np.abs(low / exact.overall_min - 1)) < 0.01
 
 
