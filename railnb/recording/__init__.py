@@ -5,8 +5,40 @@ The face of the package; the modules, bottom to top:
 * :mod:`railnb.recording.records` — the edge: :class:`Recording` (chainage [m] increasing,
   each rail's longitudinal level [m] downward positive, the gap-free segments, what was
   measured) from arrays or from an awkward export (:func:`read_csv`).
+* :mod:`railnb.recording.measuring` — the model of the measuring system: the operator of a
+  raw, band-passed (D1, D2) or chord recording on a signal and on a cosine dip, the fit of
+  one dip in that domain (:func:`fit_dip`) and the search for every isolated dip
+  (:func:`find_defects`).
+* :mod:`railnb.recording.synthetic` — recordings made by railnb, with dips at known places.
 """
 
+from .measuring import (CONSISTENT, DEFECT_UNITS, FLOOR, FOOTPRINT, GRID_RATIO, RESOLVED, Fit, find_defects,
+                        fit_dip, measure, measured_dip, searched_signal, wavelength_bounds)
 from .records import LEVEL_UNITS, RAILS, STEP_TOLERANCE, Measurement, Recording, measurement, read_csv
+from .synthetic import CONTEXT, Dip, synthetic
 
-__all__ = ["Recording", "read_csv", "Measurement", "measurement", "LEVEL_UNITS", "STEP_TOLERANCE", "RAILS"]
+__all__ = [
+    "Recording",
+    "read_csv",
+    "Measurement",
+    "measurement",
+    "LEVEL_UNITS",
+    "STEP_TOLERANCE",
+    "RAILS",
+    "measure",
+    "measured_dip",
+    "searched_signal",
+    "wavelength_bounds",
+    "Fit",
+    "fit_dip",
+    "find_defects",
+    "DEFECT_UNITS",
+    "CONSISTENT",
+    "FLOOR",
+    "RESOLVED",
+    "FOOTPRINT",
+    "GRID_RATIO",
+    "synthetic",
+    "Dip",
+    "CONTEXT",
+]

@@ -194,7 +194,7 @@ class Recording:
         raise AttributeError(f"a Recording is read-only; make a new one with Recording.from_arrays (not {name})")
 
     @classmethod
-    def from_arrays(cls, chainage, left=None, right=None, measured="raw"):
+    def from_arrays(cls, chainage, left=None, right=None, measured="raw", *, notes=(), source="arrays"):
         r"""A recording from arrays already in railnb's conventions.
 
         Parameters
@@ -208,6 +208,10 @@ class Recording:
         measured : str, tuple or Measurement, optional
             What the levels are (:func:`measurement`): ``"raw"`` (default), ``"D1"``, ``"D2"``,
             ``("chord", L)``. [-]
+        notes : sequence of str, optional
+            What was done to the arrays before (kept first in ``notes``). [-]
+        source : str, optional
+            Where the arrays come from (default ``"arrays"``). [-]
 
         Returns
         -------
@@ -244,8 +248,10 @@ class Recording:
             levels[rail] = arr
         if not levels:
             raise ValueError("Recording.from_arrays needs a rail: pass left=..., right=... or both [m]")
+        if isinstance(notes, str) or not all(isinstance(n, str) for n in notes):
+            raise ValueError(f"notes must be a sequence of str; got {notes!r:.80}")
         columns = {"chainage": "'chainage'", **{rail: repr(rail) for rail in levels}}
-        return _assemble(c, levels, measured, "arrays", columns, lambda row: f"element {row}", [])
+        return _assemble(c, levels, measured, str(source), columns, lambda row: f"element {row}", list(notes))
 
     @property
     def rails(self) -> tuple:
