@@ -303,8 +303,7 @@ def sampled(values, step: float, short: float, long: float, reading: Reading, pa
     if fs <= 2.0 / short_c:
         raise ValueError(f"step [m] must be below {short_c / 2:.6g} (half the low-pass cut-off wavelength "
                          f"{short_c:.6g} m, the Nyquist limit) for this band; got {step!r}")
-    sos = np.vstack([signal.butter(reading.order, 1.0 / long_c, "highpass", fs=fs, output="sos"),
-                     signal.butter(reading.order, 1.0 / short_c, "lowpass", fs=fs, output="sos")])
+    sos = _sections(reading.order, float(short_c), float(long_c), float(fs)).copy()  # scipy's want it writable
     width = int(np.ceil((3.0 * long if pad is None else float(pad)) / step))
     width = min(width, x.size - 1)
     extended = np.pad(x, width, mode="reflect") if width > 0 else x
@@ -314,6 +313,18 @@ def sampled(values, step: float, short: float, long: float, reading: Reading, pa
         zi = signal.sosfilt_zi(sos) * extended[0]
         y, _ = signal.sosfilt(sos, extended, zi=zi)
     return y[width:width + x.size] if width > 0 else y
+
+
+@lru_cache(maxsize=32)
+def _sections(order, short_c, long_c, fs):
+    """The digital filters of :func:`sampled` as second-order sections, designed once per band, reading and
+    step: the design (0.8 ms) cost more than filtering a dip's thousand samples (0.1 ms)."""
+    from scipy import signal
+
+    sos = np.vstack([signal.butter(order, 1.0 / long_c, "highpass", fs=fs, output="sos"),
+                     signal.butter(order, 1.0 / short_c, "lowpass", fs=fs, output="sos")])
+    sos.setflags(write=False)  # kept: :func:`sampled` hands out copies
+    return sos
 
 
 def sampled_peak(wavelength: float, short: float, long: float, reading: Reading, points=100):
