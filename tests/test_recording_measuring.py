@@ -275,3 +275,18 @@ def test_find_defects_refuses_what_it_cannot_do():
         find_defects({"left": []}, 0.001)
     with pytest.raises(ValueError, match=r"near \[m\] must be a finite number in \[0, 399.75\]"):
         fit_dip(rec, "left", 500.0)
+
+
+@pytest.mark.parametrize("spectrum", [None, "German low disturbance"])
+def test_two_dips_closer_than_the_join_are_two_defects(spectrum):
+    # 28 m apart, their D1 marks are one group (the join is D1's 25 m long edge): one dip is fitted, taken out
+    # of the signal, and the other fitted from what is left
+    dips = [(500.0, 12.0, 0.02, "left"), (528.0, 6.0, 0.02, "left")]
+    rec = synthetic(1000.0, dips=dips, spectrum=spectrum, seed=3)
+    table = find_defects(rec, 0.004)
+    assert len(table) == 2
+    clean = spectrum is None
+    for (centre, wavelength, sagitta, _), row in zip(dips, table.itertuples()):
+        assert row.chainage == pytest.approx(centre, abs=0.01 if clean else 1.0)
+        assert row.wavelength == pytest.approx(wavelength, rel=5e-3 if clean else 0.3)
+        assert row.sagitta == pytest.approx(sagitta, rel=5e-3 if clean else 0.3)

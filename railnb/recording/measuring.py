@@ -394,6 +394,11 @@ def _join(m: Measurement) -> float:
     return m.chord if m.kind == "chord" else m.band[1]
 
 
+def _symmetric(m: Measurement) -> bool:
+    """Whether the operator keeps a dip symmetric about its centre (all but a causal band-pass)."""
+    return m.kind != "band" or m.reading.phase == "zero"
+
+
 def _shift_range(m: Measurement, step) -> int:
     """Whole samples searched either side of a located centre in the fine fit."""
     metres = 4.0 if m.kind == "band" and m.reading.phase == "causal" else 1.0
@@ -416,7 +421,7 @@ def _bank(m: Measurement, step: float, low: float, high: float) -> _Bank:
     reach = _reach(m)
     half = int(np.ceil((high / 2.0 + reach) / step))
     templates = np.zeros((n, 2 * half + 1))
-    symmetric = m.kind != "band" or m.reading.phase == "zero"
+    symmetric = _symmetric(m)
     for k, value in enumerate(lam):  # each λ over its own support only (a few hundred samples)
         j = int(np.ceil((value / 2.0 + reach) / step))
         u = np.arange(0 if symmetric else -j, j + 1) * step
@@ -477,19 +482,28 @@ def _window(level, segment, start, length, region=None):
     return _Window(start, y * w, w)
 
 
-def _scan(win: _Window, templates, squares, baseline):
+def _correlate(views, templates):
+    """views @ templates.T for sliding windows (shifts × width) and templates (n × width): by BLAS for a
+    few shifts, by einsum for many — a threaded BLAS took 4-12 ms where einsum took 0.4 ms for 100 shifts
+    of 18 templates of 441 samples, on a shared machine (its threads spin on the busy core)."""
+    if views.shape[0] <= 16:
+        return views @ templates.T
+    return np.einsum("sj,kj->sk", views, templates)
+
+
+def _scan(win: _Window, templates, squares, baseline, shifts=slice(None)):
     """Sum of squares S and sagitta α of the best fit for every shift (rows) and template (columns).
 
-    Shift s puts a template's centre at window index s + J. With a baseline of order p ≥ 0, a
-    polynomial of that order (a level, a slope, ...) is fitted too: projected out of the data and
-    of each template (p = −1: none).
+    Shift s puts a template's centre at window index s + J (``shifts``: the ones wanted, default every
+    one). With a baseline of order p ≥ 0, a polynomial of that order (a level, a slope, ...) is fitted
+    too: projected out of the data and of each template (p = −1: none).
     """
     width = templates.shape[1]
     wy = win.y  # already weighted (0 off the data)
-    Vy = sliding_window_view(wy, width)
-    Vw = sliding_window_view(win.w, width)
-    num = Vy @ templates.T
-    den = Vw @ squares.T
+    Vy = sliding_window_view(wy, width)[shifts]
+    Vw = sliding_window_view(win.w, width)[shifts]
+    num = _correlate(Vy, templates)
+    den = _correlate(Vw, squares)
     total = float(wy @ win.y)
     if baseline >= 0 and win.w.sum() > baseline + 1:  # more samples than coefficients: G is regular
         x = (np.arange(wy.size) - 0.5 * (wy.size - 1)) / max(wy.size, 1)
@@ -498,7 +512,8 @@ def _scan(win: _Window, templates, squares, baseline):
         Gi = np.linalg.inv(G)
         By = B.T @ wy
         coef = Gi @ By
-        q = np.stack([sliding_window_view(win.w * B[:, i], width) @ templates.T for i in range(baseline + 1)])
+        q = np.stack([_correlate(sliding_window_view(win.w * B[:, i], width)[shifts], templates)
+                      for i in range(baseline + 1)])
         total -= float(By @ coef)
         num = num - np.tensordot(coef, q, axes=1)
         den = den - np.einsum("i...,ij,j...->...", q, Gi, q)
@@ -527,12 +542,12 @@ def _solve(y, g, baseline):
     """Sagitta α and sum of squares of the least-squares fit of α g (beside a polynomial of order
     ``baseline``, as in :func:`_scan`) to y, for each row of g: arrays of g's leading shape."""
     g = np.atleast_2d(g)
-    if baseline >= 0:
+    if baseline >= 0:  # project the polynomials out of y and of each g
         x = (np.arange(y.size) - 0.5 * (y.size - 1)) / max(y.size, 1)
         B = np.vander(x, baseline + 1, increasing=True)
-        P = B @ np.linalg.pinv(B)  # projection on the polynomials
-        y = y - P @ y
-        g = g - g @ P.T
+        Gi = np.linalg.inv(B.T @ B)
+        y = y - B @ (Gi @ (B.T @ y))
+        g = g - ((g @ B) @ Gi) @ B.T
     num, den = g @ y, np.einsum("ij,ij->i", g, g)
     good = den > 1e-300
     alpha = np.where(good, num / np.where(good, den, 1.0), 0.0)
@@ -566,17 +581,28 @@ class _Located(NamedTuple):
     hump: bool
 
 
-def _locate(searched, segment, lo, hi, bank):
+def _locate(searched, segment, lo, hi, bank, symmetric=True):
     """Stage 1: the best dip of the coarse grid with its centre in samples [lo, hi], compared with the
-    searched signal over [lo, hi] (a defect's marked lobes); ``hump`` if a negative sagitta fits better."""
+    searched signal over [lo, hi] (a defect's marked lobes); ``hump`` if a negative sagitta fits better.
+
+    A symmetric operator's dip (and hump) is centred on an extreme of the signal it makes, so only the
+    extremes of [lo, hi] and their neighbours are tried; a causal one's anywhere in [lo, hi].
+    """
     rows = np.arange(0, bank.wavelengths.size, _COARSE)
     J = bank.half
     win = _window(searched, segment, lo - J, hi - lo + 1 + 2 * J, (lo, hi + 1))
-    sse, alpha, total = _scan(win, bank.templates[rows], bank.squares[rows], -1)
+    part = searched[lo:hi + 1]
+    if symmetric and part.size > 2:
+        inner = np.flatnonzero((np.diff(np.sign(np.diff(part))) != 0)) + 1
+        extremes = np.unique(np.concatenate([inner, [int(np.argmax(part)), int(np.argmin(part))]]))
+        shifts = np.unique(np.clip(np.concatenate([extremes - 1, extremes, extremes + 1]), 0, part.size - 1))
+    else:
+        shifts = np.arange(part.size)
+    sse, alpha, total = _scan(win, bank.templates[rows], bank.squares[rows], -1, shifts=shifts)
     hump = float(sse.min()) < float(np.where(alpha > 0.0, sse, total).min())
     sse = np.where(alpha > 0.0, sse, total)
-    s, k = np.unravel_index(np.argmin(sse), sse.shape)
-    centre = lo + int(s)
+    r, k = np.unravel_index(np.argmin(sse), sse.shape)
+    centre = lo + int(shifts[r])
     g = np.abs(bank.templates[rows[k]])
     big = np.flatnonzero(g >= FOOTPRINT * g.max())
     first, last = centre + big[0] - J, centre + big[-1] - J
@@ -683,9 +709,8 @@ def _fit_located(m, level, segment, located, bank, step, chainage, peak, bounds)
     limit = CONSISTENT ** 2 * min(s_exact, float(s_min[k])) + n * (FLOOR * peak_fit) ** 2
     # the grid and the fit itself, in order of λ
     at_fit = int(np.searchsorted(lam, wavelength))
-    lam_all = np.insert(lam, at_fit, wavelength)
-    s_all = np.insert(s_min, at_fit, s_exact)
-    a_all = np.insert(a_min, at_fit, a)
+    lam_all, s_all, a_all = (np.concatenate([v[:at_fit], [x], v[at_fit:]])
+                             for v, x in ((lam, wavelength), (s_min, s_exact), (a_min, a)))
     ok = (s_all <= limit) & (a_all > 0.0)
     ok[at_fit] = True
     consistent = np.vstack([lam_all[ok], a_all[ok]])
@@ -779,11 +804,63 @@ def fit_dip(rec: Recording, rail: str, near, *, within=10.0, wavelengths=None) -
     searched = level if s == m else measure(level[segment[0]:segment[1]], rec.step, s)
     offset = 0 if s == m else segment[0]
     seg_s = segment if s == m else (0, segment[1] - segment[0])
-    located = _locate(searched, seg_s, lo - offset, hi - offset, bank_s)
+    located = _locate(searched, seg_s, lo - offset, hi - offset, bank_s, _symmetric(s))
     located = _Located(located.centre + offset, located.wavelength,
                        (located.footprint[0] + offset, located.footprint[1] + offset), located.hump)
     peak = float(np.max(np.abs(searched[lo - offset:hi - offset + 1])))
     return _fit_located(m, level, segment, located, bank_m, rec.step, rec.chainage, peak, bounds)
+
+
+#: The most dips fitted in one group of marks (each fitted dip is taken out of the signal before the next). [-]
+_MOST_PER_GROUP = 5
+
+
+def _fit_group(m, s, b, level, chainage, segment, g0, g1, margin, threshold, bank_m, bank_s, bounds, step):
+    """The dips of one group of marks [g0, g1] of the searched signal ``b``: located, fitted, taken out of
+    the signal (searched and measured domain), and again while a mark of the group is left — two dips less
+    than the join apart are two fits. Returns the fits and whether the first was a hump (then none)."""
+    pad = bank_s.half + bank_m.half + 2 * margin + 2 * int(np.ceil(bounds[1] / step))
+    a, z = max(segment[0], g0 - pad), min(segment[1], g1 + pad + 1)
+    local = (0, z - a)
+    work = b[a:z].copy()
+    same = s == m
+    measured = work if same else level[a:z].copy()
+    lo, hi = max(g0 - margin, a) - a, min(g1 + margin, z - 1) - a
+    fits = []
+    for _ in range(_MOST_PER_GROUP):
+        located = _locate(work, local, lo, hi, bank_s, _symmetric(s))
+        if located.hump:
+            return fits, not fits
+        peak = float(np.max(np.abs(work[g0 - a:g1 - a + 1])))
+        fit = _fit_located(m, measured, local, located, bank_m, step, chainage[a:z], peak, bounds)
+        if any(abs(fit.centre - f.centre) <= 0.25 * min(fit.wavelength, f.wavelength) for f in fits):
+            break  # the same dip again: what is left of it is misfit, not another dip
+        fits.append(fit)
+        if _explained(work, g0 - a, g1 - a, chainage[a:z], fit, bank_s, threshold):
+            break
+        # take the fitted dip out of each domain: the sampled dip through the operator's sampled twin (as the
+        # searched signal of a raw recording was made; within 3e-3 of the closed form for a band)
+        c = int(np.searchsorted(chainage[a:z], fit.centre))
+        for signal, op in ((work, s),) if same else ((work, s), (measured, m)):
+            reach = int(np.ceil((fit.wavelength / 2.0 + 3.0 * _reach(op)) / step)) + 1
+            i0, i1 = max(c - reach, 0), min(c + reach + 1, z - a)
+            eta = fit.sagitta * _cosine_dip(chainage[a + i0:a + i1] - fit.centre, fit.wavelength)
+            signal[i0:i1] -= _operate(op, eta, step)
+        if np.max(np.abs(work[g0 - a:g1 - a + 1])) < threshold:
+            break
+    return fits, False
+
+
+def _explained(work, first, last, chainage, fit, bank, threshold):
+    """True if every mark of samples [first, last] lies where the fitted dip's own searched signal (the
+    bank's dip of the nearest λ) reaches half the threshold: no other dip is needed there."""
+    marks = np.flatnonzero(np.abs(work[first:last + 1]) >= threshold) + first
+    k = int(np.argmin(np.abs(np.log(bank.wavelengths / fit.wavelength))))
+    j = np.rint((chainage[marks] - fit.centre) / (chainage[1] - chainage[0])).astype(int) + bank.half
+    inside = (j >= 0) & (j < bank.templates.shape[1])
+    own = np.zeros(marks.size)
+    own[inside] = fit.sagitta * np.abs(bank.templates[k, j[inside]])
+    return bool((own >= 0.5 * threshold).all())
 
 
 def _groups(signal, segments, threshold, join_samples):
@@ -875,16 +952,11 @@ def find_defects(rec: Recording, threshold, *, wavelengths=None, rails=None, bot
         b = searched[rail]
         first, last = _groups(b, rec.segments, threshold, join)
         seg_index = np.searchsorted(starts, first, side="right") - 1
-        for g0, g1, j in zip(first, last, seg_index):  # one fit per defect: a few per km
-            segment = rec.segments[j]
-            lo, hi = max(g0 - margin, segment[0]), min(g1 + margin, segment[1] - 1)
-            located = _locate(b, segment, lo, hi, bank_s)
-            if located.hump:
-                humps += 1
-                continue
-            peak = float(np.max(np.abs(b[g0:g1 + 1])))
-            fit = _fit_located(m, rec.level(rail), segment, located, bank_m, step, rec.chainage, peak, bounds)
-            found.append((rail, int(j), fit))
+        for g0, g1, j in zip(first, last, seg_index):  # a few groups per km
+            fits, hump = _fit_group(m, s, b, rec.level(rail), rec.chainage, rec.segments[j], g0, g1, margin,
+                                    threshold, bank_m, bank_s, bounds, step)
+            humps += hump
+            found += [(rail, int(j), fit) for fit in fits]
     found = _one_per_dip(found, both_within)
     table = pd.DataFrame(_columns(found), columns=list(DEFECT_UNITS))
     table = table.sort_values("chainage", kind="stable", ignore_index=True)
