@@ -37,6 +37,9 @@ Beyond the paper:
 * :mod:`railnb.model_comparison` — the paper's contact force beside the beam model's,
   and the map of where the paper's model holds.
 * :mod:`railnb.export` — results as CSV with units, figures as PNG/SVG.
+* :mod:`railnb.recording` — track recordings: read a recording car's export, the measuring
+  system's operator (raw, D1/D2, chord), every isolated dip found and fitted in that domain,
+  synthetic recordings with dips at known places.
 
 Submodules are imported on first use; the dashboards of the notebooks are in
 :mod:`railnb.dashboards`.
@@ -57,6 +60,7 @@ __all__ = [
     "model_comparison",
     "motion",
     "presets",
+    "recording",
     "report",
     "shock_spectrum",
     "track",
