@@ -416,6 +416,7 @@ class _Bank(NamedTuple):
 
 @lru_cache(maxsize=8)
 def _bank(m: Measurement, step: float, low: float, high: float) -> _Bank:
+    """The measured dips of the search's grid of λ on [low, high], kept per operator and step."""
     n = int(np.ceil(np.log(high / low) / np.log(GRID_RATIO))) + 1
     lam = np.geomspace(low, high, n)
     reach = _reach(m)
@@ -452,15 +453,15 @@ class Fit(NamedTuple):
     sagitta: float
     #: rms misfit over the dip's footprint. [m]
     residual: float
-    #: True if the data resolve λ (module docstring). [-]
+    #: True if the measuring system resolves λ here (module docstring). [-]
     identifiable: bool
-    #: The range of λ consistent with the data, (lowest, highest). [m]
+    #: The range of λ consistent with this recording's data, (lowest, highest). [m]
     wavelength_range: tuple
     #: The consistent wavelengths and the best sagitta for each: shape (2, n), rows λ and α. [m]
     consistent: np.ndarray
     #: The largest magnitude of the searched signal over the dip's lobes. [m]
     peak: float
-    #: Why λ is not resolved ("" if it is). [-]
+    #: Why the measuring system does not resolve λ ("" if it does). [-]
     note: str
 
 
