@@ -45,9 +45,12 @@ for a raw recording, whose long waves are a level and a slope over a dip:
 (c, λ) is searched within bounds (:func:`wavelength_bounds`): on a grid of λ in geometric
 steps of 4 % and of c on whole samples, S of every pair is one matrix product (the measured
 dips g of the grid computed once per recording step and kept); a parabola through the three
-best shifts and the three best wavelengths gives the vertex, and a Newton step of S
-evaluated exactly (±1 % in λ, ±¼ sample in c, the exact operator) polishes it. On a line
-without background the dip comes back to 1e-4 of λ and α (tested). It runs in two stages:
+best shifts and the three best wavelengths gives the vertex, where S is evaluated exactly
+(the exact operator at the vertex's c and λ). Where that misfit is below 1 % of the dip's
+peak — a line without background, where precision shows — a Newton step of the exact S
+(±1 % in λ, ±¼ sample in c) polishes it: the dip comes back to 1e-4 of λ and α (tested). On
+a background the vertex is kept: polishing would move λ by a fraction of the grid's
+parabola error, far inside the range the data allow. It runs in two stages:
 the dip is located in the signal searched (D1 of a raw recording, the measured channel
 otherwise) with its centre within the extent of its marked lobes, on every sixth λ of the
 grid; then it is fitted in the measured domain over its **footprint** — where the located
@@ -555,23 +558,26 @@ def _solve(y, g, baseline):
     return alpha, np.maximum(float(y @ y) - alpha * num, 0.0)
 
 
-def _polish(m, y, on, J, step, baseline, wavelength, shift, bounds):
-    """A Newton step of the exact sum of squares from the grid's vertex: S exactly at the vertex and
-    ±1 % in λ and ±¼ sample in the centre, a parabola along each, their minimum (within those steps)
-    evaluated exactly. Returns (λ, shift, α, S), the best of the five points and that minimum."""
-    P = np.array([0.0, -1.0, 1.0, 0.0, 0.0])
-    Q = np.array([0.0, 0.0, 0.0, -1.0, 1.0])
+def _polish(m, y, on, J, step, baseline, wavelength, shift, bounds, vertex):
+    """A Newton step of the exact sum of squares from the grid's vertex: S exactly at ±1 % in λ and ±¼ sample
+    in the centre, a parabola along each through the vertex's S, their minimum (within those steps)
+    evaluated exactly. Returns (λ, shift, α, S, g), the best of the vertex, the four points and that
+    minimum; ``vertex`` is the vertex's."""
+    P = np.array([-1.0, 1.0, 0.0, 0.0])
+    Q = np.array([0.0, 0.0, -1.0, 1.0])
     lams = np.clip(wavelength * GRID_RATIO ** (0.25 * P), *bounds)
     shifts = shift + 0.25 * Q
     g = _dip_unit(m, (on[None, :] - (shifts[:, None] + J)) * step, lams[:, None])
     alpha, sse = _solve(y, g, baseline)
-    candidates = [(float(lams[i]), float(shifts[i]), float(alpha[i]), float(sse[i])) for i in range(5)]
-    dp, dq = (float(np.clip(_vertex(sse[a], sse[0], sse[b]), -1.0, 1.0)) for a, b in ((1, 2), (3, 4)))
+    candidates = [vertex] + [(float(lams[i]), float(shifts[i]), float(alpha[i]), float(sse[i]), g[i])
+                             for i in range(4)]
+    dp, dq = (float(np.clip(_vertex(sse[i], vertex[3], sse[j]), -1.0, 1.0)) for i, j in ((0, 1), (2, 3)))
     if dp or dq:  # within the stencil
         lam_v = float(np.clip(wavelength * GRID_RATIO ** (0.25 * dp), *bounds))
         shift_v = shift + 0.25 * dq
-        a_v, s_v = _solve(y, _dip_unit(m, (on - (shift_v + J)) * step, lam_v), baseline)
-        candidates.append((lam_v, shift_v, float(a_v[0]), float(s_v[0])))
+        g_v = _dip_unit(m, (on - (shift_v + J)) * step, lam_v)
+        a_v, s_v = _solve(y, g_v, baseline)
+        candidates.append((lam_v, shift_v, float(a_v[0]), float(s_v[0]), g_v))
     return min(candidates, key=lambda item: item[3])
 
 
@@ -699,9 +705,14 @@ def _fit_located(m, level, segment, located, bank, step, chainage, peak, bounds)
     lam = bank.wavelengths
     dk = float(_parabola(s_min[k - 1], s_min[k], s_min[k + 1])[0]) if 0 < k < lam.size - 1 else 0.0
     on = np.flatnonzero(win.w)
-    wavelength, shift, a, s_exact = _polish(m, win.y[on], on, J, step, baseline,
-                                            float(lam[k] * GRID_RATIO ** dk), float(shifts[k]), (lam[0], lam[-1]))
+    y = win.y[on]
+    wavelength, shift = float(np.clip(lam[k] * GRID_RATIO ** dk, lam[0], lam[-1])), float(shifts[k])
     g = _dip_unit(m, (on - (shift + J)) * step, wavelength)
+    a, s_exact = (float(v[0]) for v in _solve(y, g, baseline))
+    if s_exact <= n * (FLOOR * abs(a) * float(np.abs(g).max(initial=0.0))) ** 2:
+        # a misfit under the model's precision: the grid's parabolas are not precise enough, polish
+        wavelength, shift, a, s_exact, g = _polish(m, y, on, J, step, baseline, wavelength, shift,
+                                                   (lam[0], lam[-1]), (wavelength, shift, a, s_exact, g))
     at = win.start + J + shift
     i0 = int(np.floor(at))
     centre_m = float(chainage[i0] + (at - i0) * step)
