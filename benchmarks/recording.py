@@ -106,7 +106,7 @@ def bench_recording(quick=False, reps=None):
     from railnb.recording import find_defects, read_csv
 
     length = 5_000.0 if quick else 100_000.0
-    reps = reps or (2 if quick else 7)
+    reps = reps or (2 if quick else 11)
     rec, dips = make_recording(length)
     with tempfile.TemporaryDirectory(prefix="railnb-recording-") as folder:
         plain, export = write_files(rec, folder)

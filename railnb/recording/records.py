@@ -311,13 +311,19 @@ def _assemble(c, levels, measured, source, columns, where, notes):
         blank = np.isnan(values)
         reasons.append((blank & ~empty, f"an empty {rail} level ({columns[rail]})"))
         empty = empty | blank
-    rows = np.flatnonzero(~empty)
-    if rows.size < 2:
-        raise ValueError(f"{source}: a recording needs at least 2 samples with a chainage and every rail's "
-                         f"level; got {rows.size} of {n} rows")
-    c = c[rows]
-    levels = {rail: values[rows] for rail, values in levels.items()}
-    dropped = np.diff(rows) > 1  # a row was dropped between these two
+    if empty.any():
+        rows = np.flatnonzero(~empty)
+        if rows.size < 2:
+            raise ValueError(f"{source}: a recording needs at least 2 samples with a chainage and every rail's "
+                             f"level; got {rows.size} of {n} rows")
+        c = c[rows]
+        levels = {rail: values[rows] for rail, values in levels.items()}
+        dropped = np.diff(rows) > 1  # a row was dropped between these two
+    else:  # every row whole (the common case): no copies
+        if n < 2:
+            raise ValueError(f"{source}: a recording needs at least 2 samples; got {n}")
+        rows = np.arange(n)
+        dropped = np.zeros(n - 1, dtype=bool)
     notes = list(notes)
     for mask, what in reasons:
         count = int(mask.sum())
