@@ -89,7 +89,8 @@ def test_a_step_coarser_than_the_spectrums_waves_leaves_them_out_and_says_so():
 
 
 def test_what_synthetic_refuses():
-    with pytest.raises(ValueError, match=r"dips\[0\] must be \(chainage \[m\], wavelength \[m\], sagitta \[m\], rail\)"):
+    with pytest.raises(ValueError, match=r"dips\[0\] must be \(chainage \[m\], wavelength \[m\], sagitta \[m\], "
+                                         r"rail\)"):
         synthetic(100.0, dips=[(1.0,)])
     with pytest.raises(ValueError, match=r"dips\[1\]\.rail must be 'left', 'right' or 'both'; got 'middle'"):
         synthetic(100.0, dips=[(10.0, 5.0, 0.01), (20.0, 5.0, 0.01, "middle")])

@@ -92,12 +92,16 @@ Finding the dips
 ----------------
 :func:`find_defects` marks where the searched signal's magnitude reaches the threshold,
 joins marks less than the operator's reach apart (the band's long edge; the chord's length)
-— a dip and its filter's side lobes are one defect — and fits each group. A group whose
-best fit is a hump (negative sagitta) is not a dip and is left out (counted in the table's
-``attrs``). The same dip on both rails, centres within a quarter of the shorter wavelength
-and wavelengths within a ratio of 1.5 (or consistent ranges that overlap), is one defect
-with ``rail="both"``, its values those of the rail with the deeper dip. Two dips closer than
-the reach are fitted as one (the deeper); their residual says so.
+— a dip and its filter's side lobes are one defect — and fits each group. If marks of the
+group lie where the fitted dip's own searched signal stays under half the threshold,
+another dip is there: the fitted one is taken out of the signal (through the operator's
+sampled twin) and the group fitted again, up to five dips a group. A group whose best fit
+is a hump (negative sagitta) is not a dip and is left out (counted in the table's
+``attrs``). The same dip on both rails — centres within a quarter of the shorter
+wavelength, and wavelengths within a ratio of 1.5 or ranges consistent with the data that
+overlap — is one defect with ``rail="both"``, its values those of the rail with the deeper
+dip (``fitted_on``). A dip below the threshold on one rail is not looked for there: a dip
+on both rails that only one rail's marks show is that rail's.
 """
 
 from __future__ import annotations
@@ -898,10 +902,13 @@ def find_defects(rec: Recording, threshold, *, wavelengths=None, rails=None, bot
     r"""The isolated dips of a recording: found in the searched signal, fitted in the measured domain.
 
     .. math:: |b(x)| \ge b_{thr} \ \Rightarrow\ \text{a defect's lobe}, \qquad
-              \text{each defect: } \min_{c, \lambda, \alpha} \textstyle\sum w \left[y - \alpha g(x - c; \lambda)\right]^2
+              \text{each defect: } \min_{c, \lambda, \alpha}
+              \textstyle\sum w \left[y - \alpha g(x - c; \lambda)\right]^2
 
     with b the searched signal (:func:`searched_signal`: D1 of a raw recording, the measured
-    channel otherwise) and g the measured dip of unit sagitta (module docstring).
+    channel otherwise) and g the measured dip of unit sagitta (module docstring). Marks closer
+    than the operator's reach are one defect's lobes; a group that holds more than one dip is
+    fitted dip by dip, each taken out of the signal before the next.
 
     Parameters
     ----------
