@@ -110,7 +110,7 @@ from functools import lru_cache
 from typing import NamedTuple
 
 import numpy as np
-from numpy.lib.stride_tricks import sliding_window_view
+from numpy.lib.stride_tricks import as_strided
 
 from .. import _bandpass
 from .._validation import as_output, check
@@ -490,6 +490,12 @@ def _window(level, segment, start, length, region=None):
     return _Window(start, y * w, w)
 
 
+def _windows(x, width):
+    """The read-only sliding windows of a 1-D array (numpy's sliding_window_view without its checks,
+    12 µs a call, called some 800 times for a 100 km recording)."""
+    return as_strided(x, (x.size - width + 1, width), (x.strides[0], x.strides[0]), writeable=False)
+
+
 def _correlate(views, templates):
     """views @ templates.T for sliding windows (shifts × width) and templates (n × width): by BLAS for a
     few shifts, by einsum for many — a threaded BLAS took 4-12 ms where einsum took 0.4 ms for 100 shifts
@@ -508,8 +514,8 @@ def _scan(win: _Window, templates, squares, baseline, shifts=slice(None)):
     """
     width = templates.shape[1]
     wy = win.y  # already weighted (0 off the data)
-    Vy = sliding_window_view(wy, width)[shifts]
-    Vw = sliding_window_view(win.w, width)[shifts]
+    Vy = _windows(wy, width)[shifts]
+    Vw = _windows(win.w, width)[shifts]
     num = _correlate(Vy, templates)
     den = _correlate(Vw, squares)
     total = float(wy @ win.y)
@@ -520,7 +526,7 @@ def _scan(win: _Window, templates, squares, baseline, shifts=slice(None)):
         Gi = np.linalg.inv(G)
         By = B.T @ wy
         coef = Gi @ By
-        q = np.stack([_correlate(sliding_window_view(win.w * B[:, i], width)[shifts], templates)
+        q = np.stack([_correlate(_windows(win.w * B[:, i], width)[shifts], templates)
                       for i in range(baseline + 1)])
         total -= float(By @ coef)
         num = num - np.tensordot(coef, q, axes=1)
