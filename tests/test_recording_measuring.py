@@ -161,7 +161,7 @@ def test_a_dip_longer_than_the_band_is_not_identifiable_and_its_range_holds_the_
 def test_a_dip_at_a_chords_zero_is_still_resolved(wavelength):
     # the chord's transfer function 1 − cos(πL/λ) vanishes at λ = L/2 and L/4 for a sinusoid, but the chord
     # centred on an isolated dip reads α for every λ ≤ L, and the dip with its two half-depth copies L/2 away
-    # gives λ: railnb reports what it finds, identifiable (shared/RECORDINGS.md expected the opposite)
+    # gives λ: railnb reports what it finds, identifiable (for a sinusoid λ would be lost there)
     rec = synthetic(400.0, spectrum=None, dips=[(200.0, wavelength, 0.012, "left")], measured=CHORD_62FT)
     f = fit_dip(rec, "left", 200.0)
     assert f.identifiable

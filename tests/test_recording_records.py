@@ -1,6 +1,6 @@
 """railnb.recording.records: a recording car's file read into railnb's conventions.
 
-Every awkward export shape of shared/RECORDINGS.md is a small file written here, in that shape.
+Every awkward export shape of issue 25 is a small file written here, in that shape.
 """
 
 import numpy as np

@@ -1,7 +1,9 @@
 r"""The measuring system's model: what a recording shows of a cosine dip, and the fit of one dip in that domain.
 
 A recording car does not report the rail's profile η(x) but an operator of it
-(:class:`railnb.recording.Measurement`, ``shared/RECORDINGS.md``). This module applies that
+(:class:`railnb.recording.Measurement`): a chord's mid-ordinate (FRA's 31, 62 and 124 ft
+chords of 49 CFR 213.63 and 213.331) or a level band-passed to EN 13848-1's D1 or D2
+(:data:`railnb.limits.BANDS`). This module applies that
 operator — to a sampled signal, segment by segment and never across a gap
 (:func:`measure`), and to the paper's cosine dip (:func:`measured_dip`) — and fits an
 isolated dip **in the measured domain**: the dip passed through the same operator, compared

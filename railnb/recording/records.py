@@ -1,8 +1,10 @@
 r"""A track recording, read into railnb's conventions: the edge between a recording car's file and the models.
 
 A recording car hands over longitudinal level along the line, one or two rails, as a file
-whose shape is the car's, not railnb's (``shared/RECORDINGS.md``). This module reads it
-into a :class:`Recording` whose every quantity is stated:
+whose shape is the car's, not railnb's — a units row under the header, ``;`` or tab with
+decimal commas, a header in GBK or Latin-1, chainage as km and metres and decreasing, flag
+and event columns, gaps (issue 25 lists the shapes seen in exports; the tests write a file
+of each). This module reads it into a :class:`Recording` whose every quantity is stated:
 
 * **chainage** [m], increasing along the record. A file whose chainage decreases (the car ran
   against the kilometre direction) is reversed, and the recording's notes say so; left and
@@ -40,8 +42,8 @@ rounded chainage, e.g. 0.21 yd = 0.192024 m to the millimetre, keeps its step ov
 
 References
 ----------
-.. [1] 49 CFR 213.65, the sign convention of track surface: "down is positive".
-.. [2] ``shared/RECORDINGS.md``: what recordings hold and how their exports look.
+.. [1] 49 CFR 213.65, the sign convention of track surface: "down is positive" (read on
+   lexfed.com/cfr/49/b/ii/213/c/213-65, as :mod:`railnb.limits` cites it).
 """
 
 from __future__ import annotations

@@ -1,7 +1,7 @@
 r"""Synthetic recordings: a random rail surface with cosine dips at known places, seen by a recording system.
 
-No public recording comes with a licence to ship (``shared/RECORDINGS.md``), so railnb's tests
-and notebooks are built on recordings it makes itself, whose every dip is known:
+No public recording was found that comes with a licence to ship, so railnb's tests and
+notebooks are built on recordings it makes itself, whose every dip is known:
 
 .. math:: \eta_r(x) = \eta_{r,\,\mathrm{background}}(x)
           + \sum_{d \,\in\, r} \frac{\alpha_d}{2}\left(1 + \cos\frac{2\pi (x - c_d)}{\lambda_d}\right)
