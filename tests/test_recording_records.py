@@ -313,3 +313,19 @@ def test_any_awkward_shape_reads_back_what_was_written(tmp_path_factory, sep, co
     np.testing.assert_allclose(rec.right, right * 1e-3, atol=1e-12)
     assert rec.step == pytest.approx(step, rel=1e-6) and rec.segments == ((0, n),)
     assert f"separator {sep!r}, decimal {decimal!r}" in rec.notes[0]
+
+
+def test_a_part_of_a_recording_keeps_its_segments_and_says_where_it_was_cut():
+    x, left, right = profile()
+    left = left.copy()
+    left[100:104] = np.nan
+    rec = Recording.from_arrays(x, left, right, measured="D1")
+    part = rec.between(1020.0, 1050.0)  # the file's rows 80-199, rows 100-103 a gap inside
+    assert part.chainage[0] == 1020.0 and part.chainage[-1] == 1049.75 and len(part) == 116
+    assert part.segments == ((0, 20), (20, 116)) and part.measured == rec.measured and part.step == STEP
+    assert part.notes[-1] == "cut to chainage [1020, 1050) m"
+    np.testing.assert_array_equal(part.right, rec.right[80:196])
+    with pytest.raises(ValueError, match="no sample of this recording"):
+        rec.between(0.0, 10.0)
+    with pytest.raises(ValueError, match=r"end \[m\] must be a finite number in \(1020, inf\)"):
+        rec.between(1020.0, 1000.0)

@@ -271,6 +271,38 @@ class Recording:
         """From the first sample to the last, gaps included. [m]"""
         return float(self.chainage[-1] - self.chainage[0])
 
+    def between(self, start, end):
+        r"""The samples with chainage in [start, end), as a recording of their own (a chunk, a window).
+
+        Parameters
+        ----------
+        start, end : float
+            The chainage range, start < end. [m]
+
+        Returns
+        -------
+        Recording
+            Its segments are this recording's cut to the range; what was measured and the notes
+            are kept, with the cut said. The arrays are views of this recording's (read-only).
+
+        Examples
+        --------
+        >>> rec = Recording.from_arrays(np.arange(0.0, 100.0, 0.5), left=np.zeros(200))
+        >>> part = rec.between(20.0, 30.0)
+        >>> len(part), float(part.chainage[0]), part.segments, part.notes[-1]
+        (20, 20.0, ((0, 20),), 'cut to chainage [20, 30) m')
+        """
+        start = float(check("start", start, "m"))
+        end = float(check("end", end, "m", start, low_open=True, hint="end must exceed start."))
+        a, b = (int(i) for i in np.searchsorted(self.chainage, [start, end]))
+        if b - a < 1:
+            raise ValueError(f"no sample of this recording ({self.chainage[0]:.6g}–{self.chainage[-1]:.6g} m) "
+                             f"has a chainage in [{start:.6g}, {end:.6g}) m")
+        segments = tuple((max(s, a) - a, min(e, b) - a) for s, e in self.segments if max(s, a) < min(e, b))
+        cut = (self.chainage[a:b], *(None if v is None else v[a:b] for v in (self.left, self.right)))
+        return Recording(*cut, self.step, self.measured, segments,
+                         (*self.notes, f"cut to chainage [{start:g}, {end:g}) m"), self.source)
+
     def __len__(self):
         return self.chainage.size
 
