@@ -1,9 +1,9 @@
 #!/usr/bin/env python3
 """The oldest versions that pyproject.toml allows, tested for real.
 
-pyproject.toml declares a floor (``>=``) for numpy and scipy (the physics core) and for
-matplotlib, ipywidgets, ipympl and anywidget (the dashboards). This script builds a throw-away
-venv with exactly those versions, from PyPI — pip must accept the six together, as it must
+pyproject.toml declares a floor (``>=``) for numpy and scipy (the physics core), pandas (the
+recordings) and matplotlib, ipywidgets, ipympl and anywidget (the dashboards). This script builds a
+throw-away venv with exactly those versions, from PyPI — pip must accept the seven together, as it must
 for a user who installs railnb beside them — adds pytest and hypothesis as pinned in
 environment.txt, and runs the core and dashboard tests headless (Agg): the doctests of
 ``railnb/`` and ``tests/``, without the browser tests and the notebooks, which need
@@ -35,7 +35,7 @@ from pathlib import Path
 
 ROOT = Path(__file__).resolve().parents[1]
 #: The dependencies whose floors are tested.
-FLOORED = ("numpy", "scipy", "matplotlib", "ipywidgets", "ipympl", "anywidget")
+FLOORED = ("numpy", "scipy", "pandas", "matplotlib", "ipywidgets", "ipympl", "anywidget")
 #: The test tools, at their versions in environment.txt.
 TOOLS = ("pytest", "hypothesis")
 #: The core and the dashboards: not the browser tests and the notebooks (JupyterLab), nor the

@@ -69,9 +69,10 @@ def test_ci_tests_the_floors_of_pyproject_after_the_readme_command():
     floors = importlib.util.module_from_spec(spec)
     spec.loader.exec_module(floors)
     oldest = floors.floors()
-    assert set(oldest) == {"numpy", "scipy", "matplotlib", "ipywidgets", "ipympl", "anywidget"}
+    assert set(oldest) == {"numpy", "scipy", "pandas", "matplotlib", "ipywidgets", "ipympl", "anywidget"}
     project = tomllib.loads((ROOT / "pyproject.toml").read_text(encoding="utf-8"))["project"]
-    declared = project["dependencies"] + project["optional-dependencies"]["notebooks"]
+    declared = (project["dependencies"] + project["optional-dependencies"]["notebooks"]
+                + project["optional-dependencies"]["recordings"])
     for name, version in oldest.items():
         assert f"{name}>={version}" in declared
         assert f"{name} {version}" in README, f"README does not say the floor {name} {version}"

@@ -12,6 +12,11 @@ The face of the package; the modules, bottom to top:
 * :mod:`railnb.recording.synthetic` — recordings made by railnb, with dips at known places.
 """
 
+try:
+    import pandas  # noqa: F401
+except ImportError:  # pragma: no cover - the recordings' extra is missing
+    raise ImportError("railnb.recording needs pandas (the recordings' extra): pip install 'railnb[recordings]'") from None
+
 from .measuring import (CONSISTENT, DEFECT_UNITS, FLOOR, FOOTPRINT, GRID_RATIO, RESOLVED, Fit, find_defects,
                         fit_dip, measure, measured_dip, searched_signal, wavelength_bounds)
 from .records import LEVEL_UNITS, RAILS, STEP_TOLERANCE, Measurement, Recording, measurement, read_csv
