@@ -1084,10 +1084,10 @@ def assess(wavelength, sagitta, speed, case=presets.CASE_STUDY, vehicle=None, *,
                  f"{shock_spectrum.LOWPASS_CUTOFF:g} Hz in a vehicle's test run (UIC 518's test table as reproduced on "
                  "gensys.se: secondary); a model of one dip has no statistics. railnb compares "
                  + _force_text(which, unfiltered, filtered, reading) + ".")
-    d2 = float(limits.d2_mean_to_peak(lam, alpha, convention="strictest"))
-    notes.append(f"D2 (25–70 m) mean-to-peak value of this dip: {d2 * 1e3:.3g} mm (railnb's reading of the filter, "
-                 "the strictest), for information: railnb's table holds no EN 13848-5 limit for D2 (none found in a "
-                 "public source).")
+    d2 = float(limits.d2_mean_to_peak(lam, alpha))
+    notes.append(f"D2 (25–70 m) mean-to-peak value of this dip: {d2 * 1e3:.3g} mm (railnb's own reading of the filter: "
+                 "zero-phase, order 4, −6 dB), for information: railnb's table holds no EN 13848-5 limit for D2 (none "
+                 "found in a public source).")
     if track_class is None:
         notes.append("FRA (49 CFR 213.63/213.331, the class speeds of 213.9/213.307) not checked: no track class "
                      "given.")

@@ -1497,8 +1497,11 @@ def strictest_band_value(wavelength, sagitta, band="D1", readings=PLAUSIBLE_READ
     sagitta = check("sagitta", sagitta, "m", 0.0)
     readings = tuple(readings)
     factors = band_readings(wavelength, band, readings)
-    short, long = _band(band)
-    own = _band_factor(wavelength, short, long, RAILNB_READING)
+    if RAILNB_READING in readings:  # railnb's own reading is one of the rows (within 2e-5 of its closed form)
+        own = factors[readings.index(RAILNB_READING)]
+    else:
+        short, long = _band(band)
+        own = _band_factor(wavelength, short, long, RAILNB_READING)
     which = np.argmax(factors, axis=0)
     chosen = np.empty(which.shape, dtype=object)
     chosen.ravel()[:] = [readings[i] for i in which.ravel()]

@@ -497,7 +497,7 @@ def test_the_plausible_readings_and_the_strictest():
     strict = limits.strictest_band_value(lam, 0.01)
     np.testing.assert_allclose(strict.value, 0.01 * table.max(axis=0))
     np.testing.assert_allclose(strict.lowest, 0.01 * table.min(axis=0))
-    np.testing.assert_allclose(strict.railnb, limits.d1_mean_to_peak(lam, 0.01))
+    np.testing.assert_allclose(strict.railnb, limits.d1_mean_to_peak(lam, 0.01), rtol=2e-5)
     # at 20-25 m the readings part by tens of per cent: railnb's reading is not the strictest
     assert np.all(strict.value[2:] > 1.25 * strict.railnb[2:])
     # each reading's value is the sampled dip through that reading's filter
@@ -531,3 +531,13 @@ def test_all_readings_at_once_are_each_reading_of_the_sampled_dip():
     own = limits.PLAUSIBLE_READINGS.index(limits.RAILNB_READING)
     lam = np.geomspace(1.0, 70.0, 12)
     np.testing.assert_allclose(limits.band_readings(lam)[own], limits.d1_mean_to_peak(lam, 1.0), rtol=2e-5)
+
+
+def test_only_the_readings_with_their_edges_at_minus_3_db_are_ever_the_strictest():
+    # over 0.5-300 m, in D1 and D2: what the strictest reading is made of (the −6 dB readings
+    # give the spread's lower end)
+    lam = np.geomspace(0.5, 300.0, 200)
+    minus3 = [i for i, r in enumerate(limits.PLAUSIBLE_READINGS) if r.edge == "-3 dB"]
+    for band in ("D1", "D2"):
+        table = limits.band_readings(lam, band)
+        np.testing.assert_array_equal(table[minus3].max(axis=0), table.max(axis=0))
