@@ -88,6 +88,9 @@ __all__ = [
     "assess",
     "AllowableSpeed",
     "allowable_speed",
+    "LOWPASS_OVERSHOOT",
+    "WheelLoads",
+    "wheel_loads",
 ]
 
 _KMH = constants.kmh  # 1/3.6 m/s
@@ -761,6 +764,42 @@ def _vehicle(case, vehicle):
     return v.name, v.Q.value, v.m_nsm.value, v.Q.describe(), v.m_nsm.describe()
 
 
+class WheelLoads(NamedTuple):
+    """The vehicle a verdict judges, and its wheels' static loads in a curve (:func:`wheel_loads`)."""
+
+    #: The vehicle's name.
+    vehicle: str
+    #: Static wheel load Q. [N]
+    Q: float
+    #: Unsprung mass per wheel m_NSM. [kg]
+    m_nsm: float
+    #: The semi-static load Q_I of the curve (0 on straight track). [N]
+    semi_static: float
+
+    @property
+    def outer(self) -> float:
+        """The outer wheel's static load, Q + Q_I. [N]"""
+        return self.Q + self.semi_static
+
+    @property
+    def inner(self) -> float:
+        """The inner wheel's static load, Q − Q_I. [N]"""
+        return self.Q - self.semi_static
+
+
+def wheel_loads(case=presets.CASE_STUDY, vehicle=None, curve=None) -> WheelLoads:
+    """The vehicle of a verdict (the case's own, or ``vehicle``) and its wheels' loads in ``curve``.
+
+    Examples
+    --------
+    >>> w = wheel_loads(presets.build_case(vehicle="tram"), curve={"cant_deficiency": 0.1, "h_cg": 1.8, "gauge": 1.5})
+    >>> round(w.outer / 1e3, 2), round(w.inner / 1e3, 2)
+    (40.6, 29.4)
+    """
+    name, Q, m_nsm, _, _ = _vehicle(case, vehicle)
+    return WheelLoads(name, Q, m_nsm, _semi_static(Q, curve)[0])
+
+
 def _case_sources(case):
     return case.sources if isinstance(case, presets.Case) else presets.SOURCES
 
@@ -1128,6 +1167,7 @@ class AllowableSpeed(NamedTuple):
 
 
 _DYNAMICS = "EN 14363 contact force and lift-off (the dynamics)"
+_SEARCHED = "the top of the speeds searched"
 
 
 def _band_speed(rule, value, band=None):
@@ -1378,11 +1418,15 @@ def allowable_speed(wavelength, sagitta, case=presets.CASE_STUDY, vehicle=None, 
                 f"{a / _KMH:.0f}–{b / _KMH:.0f} km/h" for a, b in windows) + " (a resonance passed): a restriction "
                 "must hold at every speed below it, so those are not offered.")
     own[_DYNAMICS] = dynamics
+    if speed_range is not None:  # the search's own top: no speed above it was looked at
+        own[_SEARCHED] = high
     governed = min(own, key=own.get)
     speed = min(own.values())
     if math.isinf(speed):
         speed = top_speed
         notes.append("Every criterion passes up to 300 km/h, the end of EN 13848-5's and Bane NOR's tables.")
+    elif governed == _SEARCHED:
+        notes.append(f"Every criterion passes up to {high / _KMH:.0f} km/h, the top of the speeds searched.")
     if beam.any():
         notes.append(f"Where n < {PAPER_MODEL_FROM_N:g} (here above {lam / (PAPER_MODEL_FROM_N * period) / _KMH:.0f} "
                      f"km/h) the forces are the beam model's, run every {beam_step / _KMH:.0f} km/h.")

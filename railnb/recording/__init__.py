@@ -10,6 +10,8 @@ The face of the package; the modules, bottom to top:
   one dip in that domain (:func:`fit_dip`) and the search for every isolated dip
   (:func:`find_defects`).
 * :mod:`railnb.recording.synthetic` — recordings made by railnb, with dips at known places.
+* :mod:`railnb.recording.screening` — the decision: every dip of a recording judged at the line
+  speed (:func:`railnb.assessment.assess`) and ranked (:func:`screen`, :func:`screen_files`).
 """
 
 try:
@@ -18,8 +20,9 @@ except ImportError:  # pragma: no cover - the recordings' extra is missing
     raise ImportError("railnb.recording needs pandas (the recordings' extra): pip install 'railnb[recordings]'") from None
 
 from .measuring import (CONSISTENT, DEFECT_UNITS, FLOOR, FOOTPRINT, GRID_RATIO, RESOLVED, Fit, find_defects,
-                        fit_dip, measure, measured_dip, searched_signal, wavelength_bounds)
+                        fit_dip, measure, measured_dip, searched_measurement, searched_signal, wavelength_bounds)
 from .records import LEVEL_UNITS, RAILS, STEP_TOLERANCE, Measurement, Recording, measurement, read_csv
+from .screening import REPORT_FROM, SECTION_LENGTH, Screening, default_threshold, screen, screen_files
 from .synthetic import CONTEXT, Dip, synthetic
 
 __all__ = [
@@ -33,6 +36,7 @@ __all__ = [
     "measure",
     "measured_dip",
     "searched_signal",
+    "searched_measurement",
     "wavelength_bounds",
     "Fit",
     "fit_dip",
@@ -46,4 +50,10 @@ __all__ = [
     "synthetic",
     "Dip",
     "CONTEXT",
+    "Screening",
+    "screen",
+    "screen_files",
+    "default_threshold",
+    "REPORT_FROM",
+    "SECTION_LENGTH",
 ]

@@ -118,7 +118,7 @@ from .. import _bandpass
 from .._validation import as_output, check
 from .records import Measurement, Recording, measurement
 
-__all__ = ["CONSISTENT", "FLOOR", "RESOLVED", "FOOTPRINT", "GRID_RATIO", "measure", "searched_signal",
+__all__ = ["CONSISTENT", "FLOOR", "RESOLVED", "FOOTPRINT", "GRID_RATIO", "measure", "searched_signal", "searched_measurement",
            "measured_dip", "wavelength_bounds", "Fit", "fit_dip", "find_defects", "DEFECT_UNITS"]
 
 #: A wavelength is consistent with the data while its fit's rms misfit is within this factor of the best. [-]
@@ -280,8 +280,20 @@ def searched_signal(rec: Recording) -> dict:
     return {rail: measure(rec.level(rail), rec.step, d1, rec.segments) for rail in rec.rails}
 
 
-def _searched_measurement(m: Measurement) -> Measurement:
+def searched_measurement(measured) -> Measurement:
+    """What :func:`searched_signal` is, as a :class:`Measurement`: D1 for a raw recording
+    (railnb's reading), the measured channel itself otherwise.
+
+    Examples
+    --------
+    >>> searched_measurement("raw").name, searched_measurement(("chord", 18.8976)).name
+    ('D1', 'chord')
+    """
+    m = measurement(measured)
     return measurement("D1") if m.kind == "raw" else m
+
+
+_searched_measurement = searched_measurement
 
 
 def _dip_unit(m: Measurement, u, wavelength):

@@ -1,0 +1,501 @@
+r"""Screen a recording: every isolated dip of a measured line found, fitted, loaded and judged, ranked.
+
+A recording car hands an engineer kilometres of longitudinal level; what they must say is where
+the line needs work first. :func:`screen` finds the isolated dips of each rail in the searched
+signal (:func:`railnb.recording.measuring.find_defects`: D1 for a raw recording, the measured
+channel otherwise), fits each with a cosine dip in the measured domain, and judges it with
+:func:`railnb.assessment.assess` at the line speed — the outer wheel's contact force and the
+inner wheel's lift-off of a curve, the model that holds at the dip's n, EN 14363's force read
+the stricter way, EN 13848-5 D1 by the strictest reading of its filter, FRA's class (a dip in one
+rail is a crosslevel error too) — and with :func:`railnb.assessment.allowable_speed` up to the
+line speed: the speed restriction the dip calls for. The defects come ranked by utilisation,
+largest first: the hotspot list.
+
+.. math:: u = \frac{\alpha}{\min_c \alpha_{allow,c}(\lambda, V)}
+
+the utilisation of a dip of sagitta α, over every criterion c on the sagitta axis
+(:attr:`railnb.assessment.Assessment.utilisation`); u > 1 fails.
+
+The threshold
+-------------
+A dip is searched for where the searched signal's magnitude exceeds a threshold. By default
+(:func:`default_threshold`) it is ``report_from`` (½) of the smallest searched signal that a dip
+reaching its allowable sagitta at the line speed makes, over the wavelengths the search covers:
+so that every dip whose utilisation is at least ``report_from`` is found, whatever its
+wavelength there. The forces in that bound are the paper's model's, raised where its force may
+be low (by the low-pass overshoot, and below n = 2 by the map's lowest ratio): never a silent
+constant, and the screening says what it took (:attr:`Screening.threshold_text`).
+
+When λ cannot be told
+---------------------
+Where the measuring system does not resolve a dip's wavelength (``identifiable`` False: below
+D1's short edge, beyond its band), the wavelengths consistent with the data are each judged and
+the most unfavourable one is used, and said (``wavelength_used``, ``note``).
+
+Sections
+--------
+:attr:`Screening.sections`: the standard deviation of the searched (band-passed) level per
+200 m section and rail, the quantity EN 13848-6 grades a line by (its quality classes are
+unsourced here: railnb reports the number, not a class). Sections align to the chainage (at
+multiples of 200 m), not to a chunk's start.
+"""
+
+from __future__ import annotations
+
+import math
+import os
+from concurrent.futures import ProcessPoolExecutor
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import numpy as np
+import pandas as pd
+from scipy import constants
+
+from .. import assessment, limits, model_comparison, presets, track
+from .._validation import check
+from .measuring import find_defects, searched_measurement, searched_signal, wavelength_bounds
+from .records import Recording, read_csv
+
+__all__ = ["SECTION_LENGTH", "REPORT_FROM", "DEFECT_COLUMNS", "Screening", "default_threshold", "screen",
+           "screen_files"]
+
+_KMH = constants.kmh
+#: The length of EN 13848-6's sections of a line. [m]
+SECTION_LENGTH = 200.0
+#: The utilisation from which the default threshold finds every dip. [-]
+REPORT_FROM = 0.5
+#: The columns of :attr:`Screening.defects`, with their units (the CSV's row of units).
+DEFECT_COLUMNS = {
+    "chainage": "m", "rail": "", "wavelength": "m", "sagitta": "m", "residual": "m", "identifiable": "",
+    "wavelength_used": "m", "sagitta_used": "m", "contact_force": "N", "allowable_sagitta": "m",
+    "allowable_speed": "m/s", "utilisation": "-", "governed_by": "", "acceptable": "", "model": "",
+    "frequency_ratio": "-", "note": "",
+}
+_SECTION_STATUS = ("unsourced: the standard deviation of longitudinal level over 200 m sections is EN 13848-6's "
+                   "quantity as railnb's notes have it; no quality class is given")
+
+
+def _gain(m, wavelength):
+    """The searched signal's peak per unit sagitta of a cosine dip, for the Measurement ``m``. [-]"""
+    if m.kind == "chord":
+        return limits.chord_midordinate(wavelength, 1.0, m.chord)
+    reading = None if m.reading == limits.RAILNB_READING else m.reading
+    return limits.band_mean_to_peak(wavelength, 1.0, m.band, reading=reading)
+
+
+def default_threshold(measured, speed, case=presets.CASE_STUDY, vehicle=None, *, track_class=None, curve=None,
+                      damping_ratio=0.0, report_from=REPORT_FROM, wavelengths=None, step=0.25):
+    r"""The searched signal's magnitude from which every dip of utilisation ≥ ``report_from`` is found. [m]
+
+    .. math:: b_{thr} = u_{rep}\, \min_{\lambda}\ \alpha^*(\lambda)\, G(\lambda)
+
+    with α*(λ) the smallest allowable sagitta of the criteria at the line speed (the paper's
+    allowable sagitta of the contact force and the inner wheel's lift-off, raised for where its
+    force may be low — divided by :data:`railnb.assessment.LOWPASS_OVERSHOOT`, and below
+    n = :data:`railnb.assessment.PAPER_MODEL_FROM_N` times the shipped map's lowest ratio —, EN
+    13848-5 D1 by the strictest reading, FRA's class for a dip in one rail) and G(λ) the
+    searched signal's peak per unit sagitta (:func:`railnb.limits.band_mean_to_peak` of the
+    band, or the chord's factor), over 48 wavelengths log-spaced over the range the searched signal
+    shows a dip in: the band's (D1: 3–25 m), or up to twice a chord. A dip outside it is found
+    only if its signal exceeds the threshold all the same (a 1 m dip barely shows in D1).
+
+    Parameters
+    ----------
+    measured : str, tuple or Measurement
+        What the recording holds (:func:`railnb.recording.measurement`). [-]
+    speed : float
+        Line speed, 0 < V ≤ 300 km/h. [m/s]
+    case, vehicle, track_class, curve, damping_ratio
+        As in :func:`railnb.assessment.assess`.
+    report_from : float, optional
+        The utilisation from which every dip must be found, in (0, 1]. [-]
+    wavelengths : (float, float), optional
+        The range (default: the band's, or up to twice the chord). [m]
+    step : float, optional
+        The recording's step (for the default range). [m]
+
+    Returns
+    -------
+    (float, str)
+        The threshold [m, in the searched signal's quantity] and what it is, in words.
+
+    Examples
+    --------
+    A raw recording at 160 km/h on the case study:
+
+    >>> thr, why = default_threshold("raw", 160 / 3.6)
+    >>> round(thr * 1e3, 2), why.split(":")[0]
+    (3.29, 'half of the smallest D1 level a dip reaching its allowable sagitta at 160 km/h makes')
+    """
+    V = float(check("speed", speed, "m/s", 0.0, 300.0 * _KMH * (1 + 1e-12), low_open=True))
+    u = float(check("report_from", report_from, "-", 0.0, 1.0, low_open=True))
+    m = searched_measurement(measured)
+    if wavelengths is None:  # where the searched signal shows a dip: the band, or up to twice the chord
+        lo, hi = wavelength_bounds(measured, step)
+        lo, hi = (max(lo, m.band[0]), min(hi, m.band[1])) if m.kind == "band" else (lo, min(hi, 2.0 * m.chord))
+    else:
+        lo, hi = (float(w) for w in wavelengths)
+    lam = np.geomspace(lo, hi, 48)
+    wheel = assessment.wheel_loads(case, vehicle, curve)
+    Q, m_nsm, semi = wheel.Q, wheel.m_nsm, wheel.semi_static
+    period = float(track.natural_period(case.h_track, m_nsm, case.m_track))
+    lam = lam[lam / (V * period) <= 1000.0]
+    force = assessment.allowable_sagitta(lam, V, Q, case.h_track, m_nsm, case.m_track,
+                                         limits.wheel_force_limit(V, Q), semi, damping_ratio, reading="unfiltered")
+    border = model_comparison.paper_model_border()
+    n = lam / (V * period)
+    low = np.where(n < assessment.PAPER_MODEL_FROM_N, border.lowest_ratio, 1.0)
+    dynamics = np.minimum(force.force_limited / assessment.LOWPASS_OVERSHOOT, force.lift_off) * low
+    allowed = [dynamics, np.asarray(limits.en13848_allowable_sagitta(np.minimum(lam, 500.0), V).value)]
+    if track_class is not None:
+        curved, cant = limits.curve_cant_deficiency(curve)
+        allowed.append(np.asarray(limits.fra_allowable_sagitta(lam, track_class, rails="one", curved=curved,
+                                                               cant_deficiency=cant).value))
+    smallest = np.min(allowed, axis=0) * np.asarray(_gain(m, lam))
+    k = int(np.argmin(smallest))
+    fraction = "half" if u == 0.5 else f"{u:g} times"
+    what = (f"{fraction} of the smallest {m.name} {'level' if m.kind == 'band' else 'mid-ordinate'} a dip reaching its "
+            f"allowable sagitta at {V / _KMH:.0f} km/h makes: {smallest[k] * 1e3:.3g} mm, for a {lam[k]:.3g} m dip "
+            f"(wavelengths {lo:.3g}–{hi:.3g} m searched); every dip of utilisation ≥ {u:g} there is found")
+    return float(u * smallest[k]), what
+
+
+@dataclass
+class Screening:
+    """The screening of one recording at one line speed (:func:`screen`).
+
+    Attributes
+    ----------
+    defects : pandas.DataFrame
+        One row per defect, sorted by utilisation, largest first (:data:`DEFECT_COLUMNS`):
+        ``chainage`` [m, the dip's centre], ``rail`` ("left", "right", "both"), the fit
+        (``wavelength``, ``sagitta``, ``residual`` [m], ``identifiable``), what the verdict used
+        (``wavelength_used``, ``sagitta_used``: the most unfavourable consistent λ where λ is
+        not resolved), ``contact_force`` [N, the outer wheel's largest Q + Q_I + P],
+        ``allowable_sagitta`` [m, the smallest over every criterion], ``allowable_speed``
+        [m/s, up to the line speed], ``utilisation``, ``governed_by``, ``acceptable``,
+        ``model``, ``frequency_ratio``, ``note``.
+    sections : pandas.DataFrame
+        ``start``, ``end`` [m], ``rail``, ``std`` [m]: the searched level's standard deviation
+        per 200 m section (status in ``sections.attrs``).
+    assessments : dict
+        The :class:`railnb.assessment.Assessment` of each defect, by its row's index.
+    speed : float
+        The line speed. [m/s]
+    threshold : float
+        The searched signal's threshold. [m]
+    threshold_text : str
+        What the threshold is.
+    notes : tuple of str
+        What the table does not say by itself.
+    options : dict
+        The case, vehicle and rules it was screened with (to screen again at another speed).
+    """
+
+    defects: pd.DataFrame
+    sections: pd.DataFrame
+    assessments: dict
+    speed: float
+    threshold: float
+    threshold_text: str
+    notes: tuple = ()
+    options: dict = field(default_factory=dict, repr=False)
+
+    @property
+    def failing(self) -> pd.DataFrame:
+        """The defects that are not acceptable, worst first."""
+        return self.defects[~self.defects["acceptable"]]
+
+    def to_csv(self, path):
+        """Write :attr:`defects` as CSV with a row of units (:func:`railnb.export.write_csv`'s
+        layout: names, units, data). Returns the path."""
+        table = self.defects[list(DEFECT_COLUMNS)]
+        header = pd.DataFrame([list(DEFECT_COLUMNS.values())], columns=list(DEFECT_COLUMNS))
+        body = table.astype({"identifiable": str, "acceptable": str})
+        path = Path(path)
+        path.parent.mkdir(parents=True, exist_ok=True)
+        pd.concat([header, body.astype(object)], ignore_index=True).to_csv(path, index=False)
+        return path
+
+
+def _verdict(row, speed, case, vehicle, options):
+    """(the assessment, the wavelength and sagitta it used, the allowable speed, a note) of one defect."""
+    rails = "both" if row["rail"] == "both" else "one"
+    kwargs = dict(track_class=options["track_class"], traffic=options["traffic"], rails=rails,
+                  curve=options["curve"], damping_ratio=options["damping_ratio"])
+    candidates = [(float(row["wavelength"]), float(row["sagitta"]))]
+    note = str(row.get("note") or "")
+    if not bool(row["identifiable"]):
+        consistent = np.asarray(row["consistent"], dtype=float)
+        if consistent.size:
+            candidates += [(float(lam), float(alpha)) for lam, alpha in consistent.T]
+    best = None
+    if len(candidates) == 1:
+        order = candidates
+    else:  # the worst of the consistent λ: bounded by the paper's model first, the beam model only where it can win
+        order = _by_bound(candidates, speed, case, vehicle, kwargs)
+    for bound, (lam, alpha) in order if len(candidates) > 1 else ((math.inf, c) for c in order):
+        if best is not None and best[0] is not None and best[0].utilisation >= bound:
+            break  # no candidate left can be worse than the worst found
+        lam = min(max(lam, 1e-3), limits.LONGEST_WAVELENGTH)
+        try:
+            a = assessment.assess(lam, alpha, speed, case, vehicle, **kwargs)
+        except ValueError as exc:  # a dip the models refuse: said, never dropped
+            if best is None:
+                best = (None, lam, alpha, str(exc))
+            continue
+        if best is None or best[0] is None or a.utilisation > best[0].utilisation:
+            best = (a, lam, alpha, "")
+    a, lam, alpha, error = best
+    if error:
+        return None, lam, alpha, math.nan, (note + "; " if note else "") + f"not judged: {error}"
+    if len(candidates) > 1:
+        note = ((note + "; ") if note else "") + (f"λ not resolved: judged at the most unfavourable consistent λ, "
+                                                  f"{lam:.3g} m ({len(candidates) - 1} considered)")
+    low = min(5.0 * _KMH, 0.5 * speed)
+    allowed = assessment.allowable_speed(lam, alpha, case, vehicle, speed_range=(low, speed), **kwargs)
+    return a, lam, alpha, allowed.speed, note
+
+
+#: How far below the beam model's the paper's force can be where it does not hold, at most, for
+#: ranking candidate wavelengths only (the shipped map's lowest ratio is 0.65; half, kept). [-]
+_PAPER_LOW = 0.5
+
+
+def _by_bound(candidates, speed, case, vehicle, kwargs):
+    """The candidates (λ, α) with an upper bound of their utilisation, largest first: the paper's
+    model's utilisation, divided by :data:`_PAPER_LOW` where the paper's model does not hold."""
+    bounded = []
+    for lam, alpha in candidates:
+        lam = min(max(lam, 1e-3), limits.LONGEST_WAVELENGTH)
+        try:
+            a = assessment.assess(lam, alpha, speed, case, vehicle, model="paper", **kwargs)
+        except ValueError:
+            bounded.append((math.inf, (lam, alpha)))
+            continue
+        n = a.value("frequency ratio")
+        bounded.append((a.utilisation / (_PAPER_LOW if n < assessment.PAPER_MODEL_FROM_N else 1.0), (lam, alpha)))
+    return sorted(bounded, key=lambda item: -item[0])
+
+
+def _sections(rec, signals):
+    rows = []
+    for rail, values in signals.items():
+        start = np.floor(rec.chainage / SECTION_LENGTH) * SECTION_LENGTH
+        frame = pd.DataFrame({"start": start, "level": values}).dropna()
+        for s, group in frame.groupby("start", sort=True):
+            if len(group) >= 2:
+                rows.append((float(s), float(s) + SECTION_LENGTH, rail, float(group["level"].std(ddof=0)),
+                             len(group)))
+    sections = pd.DataFrame(rows, columns=["start", "end", "rail", "std", "samples"])
+    sections.attrs.update(units={"start": "m", "end": "m", "rail": "", "std": "m", "samples": "-"},
+                          status=_SECTION_STATUS)
+    return sections
+
+
+def _find(rec, threshold, chunk_length, overlap):
+    """find_defects over the whole recording or chunk by chunk (the same defects)."""
+    if chunk_length is None or chunk_length >= rec.length:
+        return find_defects(rec, threshold)
+    parts = []
+    first, last = float(rec.chainage[0]), float(rec.chainage[-1])
+    start = first
+    while start <= last:
+        end = start + chunk_length
+        piece = rec.between(max(first, start - overlap), min(last, end + overlap))
+        found = find_defects(piece, threshold)
+        parts.append(found[(found["chainage"] >= start) & (found["chainage"] < end)])
+        start = end
+    table = pd.concat(parts, ignore_index=True)
+    table.attrs = parts[0].attrs if parts else {}
+    return table.sort_values("chainage", ignore_index=True)
+
+
+def screen(rec, speed, case=presets.CASE_STUDY, vehicle=None, *, track_class=None, traffic="passenger", curve=None,
+           damping_ratio=0.0, chunk_length=None, threshold=None, report_from=REPORT_FROM) -> Screening:
+    r"""Every isolated dip of a recording found, fitted, loaded, judged at the line speed and ranked.
+
+    Parameters
+    ----------
+    rec : Recording
+        The recording (:func:`railnb.recording.read_csv`, :meth:`Recording.from_arrays`,
+        :func:`railnb.recording.synthetic`). [-]
+    speed : float
+        The line speed, 0 < V ≤ 300 km/h. [m/s]
+    case : CaseStudy, optional
+        The track and its vehicle (:func:`railnb.presets.build_case`). [-]
+    vehicle : str or Vehicle, optional
+        Another vehicle on the case's track. [-]
+    track_class : int, optional
+        An FRA class (1–9) to check. [-]
+    traffic : {"passenger", "freight"}, optional
+        Whose FRA class speed applies. [-]
+    curve : mapping, optional
+        A curve for the whole recording (as :func:`railnb.assessment.assess`); None: straight. [-]
+    damping_ratio : float, optional
+        ζ of the paper's model. [-]
+    chunk_length : float, optional
+        Screen the recording in chunks of this length [m], each with its neighbours' context
+        (an overlap of at least three times the longest cut-off wavelength, and 2.5 times the
+        longest wavelength searched): the same defects as in one piece. [m]
+    threshold : float, optional
+        The searched signal's magnitude that marks a defect [m]; default
+        :func:`default_threshold`. [m]
+    report_from : float, optional
+        The default threshold's utilisation, in (0, 1]. [-]
+
+    Returns
+    -------
+    Screening
+        ``defects`` ranked by utilisation, ``sections``, ``assessments``, the threshold and what
+        it is, notes.
+
+    Notes
+    -----
+    The recording car measures loaded track, the standards' limits are on track as measured,
+    and the models are of the unloaded track under a wheel (say so beside a verdict). Bane NOR's
+    joint tolerance is not checked: a recording does not say where the insulated joints are.
+
+    Examples
+    --------
+    A synthetic 2 km line with two dips, raw, at 160 km/h on FRA class 4 track:
+
+    A synthetic 2 km line, its rails a little uneven, with a 14 mm dip of 8 m in the left rail and a
+    12 mm dip of 15 m in both, raw, at 120 km/h on FRA class 4 track: the one-rail dip ranks first,
+    held to crosslevel; the background's largest feature, at 1791 m, is found too.
+
+    >>> from railnb.recording import synthetic
+    >>> rec = synthetic(2000.0, dips=[(600.0, 8.0, 0.014, "left"), (1400.0, 15.0, 0.012, "both")], seed=3)
+    >>> s = screen(rec, 120 / 3.6, track_class=4)
+    >>> s.defects[["chainage", "rail"]].round(0).values.tolist()
+    [[600.0, 'left'], [1791.0, 'left'], [1400.0, 'both'], [1261.0, 'left']]
+    >>> s.defects["governed_by"].iloc[0], bool(s.defects["utilisation"].is_monotonic_decreasing)
+    ('49 CFR 213.63 class 4, crosslevel on tangent', True)
+    """
+    if not isinstance(rec, Recording):
+        raise ValueError(f"rec must be a railnb.recording.Recording; got {type(rec).__name__}")
+    V = float(check("speed", speed, "m/s", 0.0, 300.0 * _KMH * (1 + 1e-12), low_open=True,
+                    hint="The standards' tables railnb has end at 300 km/h."))
+    if track_class is not None:
+        track_class = limits.check_track_class(track_class)
+    traffic = limits.check_traffic(traffic)
+    m = searched_measurement(rec.measured)
+    if threshold is None:
+        threshold, why = default_threshold(rec.measured, V, case, vehicle, track_class=track_class, curve=curve,
+                                           damping_ratio=damping_ratio, report_from=report_from, step=rec.step)
+    else:
+        threshold = float(check("threshold", threshold, "m", 0.0, low_open=True))
+        why = f"given: {threshold * 1e3:.3g} mm of the searched {m.name} signal"
+    reach = 3.0 * (m.band[1] if m.kind == "band" else m.chord)
+    overlap = max(reach, 2.5 * wavelength_bounds(rec.measured, rec.step)[1])
+    if chunk_length is not None:
+        chunk_length = float(check("chunk_length", chunk_length, "m", 2.0 * overlap, low_open=True,
+                                   hint=f"A chunk needs at least twice its overlap ({overlap:.4g} m) to be worth it."))
+    found = _find(rec, threshold, chunk_length, overlap)
+    options = dict(case=case, vehicle=vehicle, track_class=track_class, traffic=traffic, curve=curve,
+                   damping_ratio=float(damping_ratio), report_from=report_from)
+    defects, assessments = _judge(found, V, options)
+    notes = [
+        "The recording car measures loaded track; the limits apply to the track as measured, and the models are of "
+        "the track under one wheel: read a verdict with that in mind.",
+        "Filters differ between recording systems: the D1 verdict takes the strictest of railnb's plausible readings "
+        "of EN 13848-1's filter; the fit is made in the recording's own measured domain "
+        f"({rec.measured.label}).",
+        "A fit is only as good as its residual: the table gives each defect's rms misfit.",
+        "Bane NOR's joint tolerance is not checked: a recording does not say where the insulated joints are.",
+        f"Allowable speeds are searched up to the line speed, {V / _KMH:.0f} km/h.",
+    ]
+    humps = found.attrs.get("humps", 0) if hasattr(found, "attrs") else 0
+    if humps:
+        notes.append(f"{humps} humps (upward features) were found and left out: railnb judges dips.")
+    sections = _sections(rec, searched_signal(rec))
+    return Screening(defects, sections, assessments, V, float(threshold), why, tuple(notes), options)
+
+
+def _judge(found, speed, options):
+    """The verdict of each defect found, as the table's columns; ranked by utilisation."""
+    case, vehicle = options["case"], options["vehicle"]
+    rows, assessments = [], {}
+    for i, row in found.iterrows():
+        a, lam, alpha, allowed_speed, note = _verdict(row, speed, case, vehicle, options)
+        if a is None:
+            rows.append((lam, alpha, math.nan, math.nan, allowed_speed, math.inf, "not judged", False, "", math.nan,
+                         note))
+            continue
+        assessments[i] = a
+        rows.append((lam, alpha, float(a.criterion(assessment.WHEEL_FORCE).value), float(a.governing.allowable_sagitta),
+                     float(allowed_speed), float(a.utilisation), a.governing.name, bool(a.acceptable), a.model,
+                     float(a.value("frequency ratio")), note))
+    columns = ["wavelength_used", "sagitta_used", "contact_force", "allowable_sagitta", "allowable_speed",
+               "utilisation", "governed_by", "acceptable", "model", "frequency_ratio", "note"]
+    verdicts = pd.DataFrame(rows, columns=columns, index=found.index)
+    table = pd.concat([found.drop(columns=[c for c in ("note",) if c in found.columns]), verdicts], axis=1)
+    order = table.sort_values(["utilisation", "chainage"], ascending=[False, True]).index
+    table = table.loc[order]
+    assessments = {k: assessments[k] for k in order if k in assessments}
+    table.attrs = {"units": dict(DEFECT_COLUMNS), **{k: v for k, v in found.attrs.items() if k != "units"}}
+    return table, assessments
+
+
+def _screen_file(path, speed, read, kwargs):
+    rec = read_csv(path, **read)
+    s = screen(rec, speed, **kwargs)
+    table = s.defects.copy()
+    table.insert(0, "file", str(path))
+    return table, s.sections.assign(file=str(path))
+
+
+def screen_files(paths, speed, case=presets.CASE_STUDY, vehicle=None, *, read=None, client=None, max_workers=None,
+                 **options):
+    """Screen many recordings (a network): one table of every defect, with a ``file`` column.
+
+    Each file is read with :func:`railnb.recording.read_csv` (``read``: its keywords) and screened
+    with :func:`screen` (``options``: its keywords), on local processes or on a
+    ``dask.distributed`` client: one code path, the same table as one after the other.
+
+    Parameters
+    ----------
+    paths : sequence of path-like
+        The recordings. [-]
+    speed : float
+        The line speed (all the files'). [m/s]
+    case, vehicle
+        As in :func:`screen`.
+    read : dict
+        Keywords of :func:`railnb.recording.read_csv` (``chainage``, ``left``, ``right``, ...).
+    client : dask.distributed.Client, optional
+        Screen the files on this cluster; by default local processes.
+    max_workers : int, optional
+        Local processes (default the machine's cores; 1: in this process).
+    **options
+        Keywords of :func:`screen`.
+
+    Returns
+    -------
+    (pandas.DataFrame, pandas.DataFrame)
+        The defects of every file, ranked by utilisation, and the sections, each with ``file``.
+    """
+    if read is None or "chainage" not in read:
+        raise ValueError("read must be a dict of railnb.recording.read_csv's keywords, with at least 'chainage'; "
+                         f"got {read!r}")
+    paths = [str(p) for p in paths]
+    if not paths:
+        raise ValueError("paths must hold at least one recording; got none")
+    kwargs = dict(case=case, vehicle=vehicle, **options)
+    tasks = [(p, speed, dict(read), kwargs) for p in paths]
+    if client is not None:
+        futures = client.map(_screen_file, *zip(*tasks), pure=False)
+        results = client.gather(futures)
+    else:
+        workers = max_workers or os.cpu_count() or 1
+        if workers == 1 or len(tasks) == 1:
+            results = [_screen_file(*t) for t in tasks]
+        else:
+            with ProcessPoolExecutor(max_workers=min(workers, len(tasks))) as pool:
+                results = list(pool.map(_screen_file, *zip(*tasks)))
+    defects = pd.concat([r[0] for r in results], ignore_index=True)
+    defects = defects.sort_values(["utilisation", "file", "chainage"], ascending=[False, True, True],
+                                  ignore_index=True)
+    sections = pd.concat([r[1] for r in results], ignore_index=True)
+    return defects, sections
