@@ -98,8 +98,11 @@ joins marks less than the operator's reach apart (the band's long edge; the chor
 group lie where the fitted dip's own searched signal stays under half the threshold,
 another dip is there: the fitted one is taken out of the signal (through the operator's
 sampled twin) and the group fitted again, up to five dips a group. A group whose best fit
-is a hump (negative sagitta) is not a dip and is left out (counted in the table's
-``attrs``). The same dip on both rails — centres within a quarter of the shorter
+is a hump (negative sagitta) that no dip explains — the best dip leaves more than half the
+lobes' energy (:data:`HUMP_ENERGY`) — is not a dip and is left out (counted in the table's
+``attrs``); where a dip explains that much it is judged as a dip, since a band-passed long dip
+has side lobes that a hump centred on one fits nearly as well, and a dip left out is a defect
+missed. The same dip on both rails — centres within a quarter of the shorter
 wavelength, and wavelengths within a ratio of 1.5 or ranges consistent with the data that
 overlap — is one defect with ``rail="both"``, its values those of the rail with the deeper
 dip (``fitted_on``). A dip below the threshold on one rail is not looked for there: a dip
@@ -129,6 +132,9 @@ FLOOR = 0.01
 RESOLVED = 1.2
 #: The footprint of a dip: where its searched signal exceeds this fraction of its peak. [-]
 FOOTPRINT = 0.05
+#: A mark is a hump (left out) only if a hump fits better and no dip explains this fraction of its
+#: energy: otherwise it is judged as a dip (a dip left out is a defect missed). [-]
+HUMP_ENERGY = 0.5
 #: The ratio of consecutive wavelengths of the search's grid. [-]
 GRID_RATIO = 1.04
 #: The coarse grid that locates a dip: every this many wavelengths of the fine one. [-]
@@ -614,7 +620,8 @@ class _Located(NamedTuple):
 
 def _locate(searched, segment, lo, hi, bank, symmetric=True):
     """Stage 1: the best dip of the coarse grid with its centre in samples [lo, hi], compared with the
-    searched signal over [lo, hi] (a defect's marked lobes); ``hump`` if a negative sagitta fits better.
+    searched signal over [lo, hi] (a defect's marked lobes); ``hump`` if a negative sagitta fits better
+    and no dip explains :data:`HUMP_ENERGY` of the lobes' energy.
 
     A symmetric operator's dip (and hump) is centred on an extreme of the signal it makes, so only the
     extremes of [lo, hi] and their neighbours are tried; a causal one's anywhere in [lo, hi].
@@ -630,8 +637,11 @@ def _locate(searched, segment, lo, hi, bank, symmetric=True):
     else:
         shifts = np.arange(part.size)
     sse, alpha, total = _scan(win, bank.templates[rows], bank.squares[rows], -1, shifts=shifts)
-    hump = float(sse.min()) < float(np.where(alpha > 0.0, sse, total).min())
+    best_hump = float(sse.min())
     sse = np.where(alpha > 0.0, sse, total)
+    # a hump only where no dip explains the lobes (at least half their energy): a long dip band-passed
+    # has side lobes that a hump centred on one fits nearly as well, and a dip dropped is a defect missed
+    hump = best_hump < float(sse.min()) and float(sse.min()) > (1.0 - HUMP_ENERGY) * total
     r, k = np.unravel_index(np.argmin(sse), sse.shape)
     centre = lo + int(shifts[r])
     g = np.abs(bank.templates[rows[k]])
