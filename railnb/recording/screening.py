@@ -191,6 +191,9 @@ class Screening:
         What the table does not say by itself.
     options : dict
         The case, vehicle and rules it was screened with (to screen again at another speed).
+    unexplained : pandas.DataFrame
+        Marks of the searched signal whose fitted cosine dip stays under half the threshold in
+        the searched signal: no dip of that shape; not judged.
     """
 
     defects: pd.DataFrame
@@ -201,6 +204,7 @@ class Screening:
     threshold_text: str
     notes: tuple = ()
     options: dict = field(default_factory=dict, repr=False)
+    unexplained: pd.DataFrame = field(default_factory=pd.DataFrame, repr=False)
 
     @property
     def failing(self) -> pd.DataFrame:
@@ -393,6 +397,11 @@ def screen(rec, speed, case=presets.CASE_STUDY, vehicle=None, *, track_class=Non
         chunk_length = float(check("chunk_length", chunk_length, "m", 2.0 * overlap, low_open=True,
                                    hint=f"A chunk needs at least twice its overlap ({overlap:.4g} m) to be worth it."))
     found = _find(rec, threshold, chunk_length, overlap)
+    # a mark whose fitted dip does not reach half the threshold in the searched signal is no dip
+    # of that shape (a hump's flank, a wave of the background): kept apart, counted, not judged
+    explained = np.asarray(found["sagitta"] * _gain(m, np.clip(found["wavelength"], 1e-3, 500.0))) >= 0.5 * threshold
+    unexplained = found[~explained].copy()
+    found = found[explained]
     options = dict(case=case, vehicle=vehicle, track_class=track_class, traffic=traffic, curve=curve,
                    damping_ratio=float(damping_ratio), report_from=report_from)
     defects, assessments = _judge(found, V, options)
@@ -406,11 +415,15 @@ def screen(rec, speed, case=presets.CASE_STUDY, vehicle=None, *, track_class=Non
         "Bane NOR's joint tolerance is not checked: a recording does not say where the insulated joints are.",
         f"Allowable speeds are searched up to the line speed, {V / _KMH:.0f} km/h.",
     ]
+    if len(unexplained):
+        notes.append(f"{len(unexplained)} marks of the searched signal are not explained by a cosine dip (the fitted "
+                     "dip's own signal stays under half the threshold): listed apart (Screening.unexplained), not "
+                     "judged.")
     humps = found.attrs.get("humps", 0) if hasattr(found, "attrs") else 0
     if humps:
         notes.append(f"{humps} humps (upward features) were found and left out: railnb judges dips.")
     sections = _sections(rec, searched_signal(rec))
-    return Screening(defects, sections, assessments, V, float(threshold), why, tuple(notes), options)
+    return Screening(defects, sections, assessments, V, float(threshold), why, tuple(notes), options, unexplained)
 
 
 def _judge(found, speed, options):
