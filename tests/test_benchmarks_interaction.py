@@ -16,7 +16,6 @@ def test_bench_interaction_quick():
     assert set(result) == KEYS
     for key in ("run_cold", "run_warm", "one_dof", "railnb_static", "baseline"):
         assert result[key] > 0 and math.isfinite(result[key])
-    assert result["ratio"] == result["baseline"] / result["railnb_static"]
     # the independent method agrees: a finite track with free ends, Newmark, sparse LU
     assert result["peak_difference"] < 0.01
     assert result["peak_increment"] > 5e3

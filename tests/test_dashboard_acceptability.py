@@ -19,11 +19,7 @@ from railnb.dashboards.acceptability import (
 KMH = 1 / 3.6
 
 
-@pytest.fixture(scope="module")
-def dash():
-    d = AcceptabilityDashboard()
-    yield d
-    plt.close(d.fig)
+DASHBOARD = AcceptabilityDashboard  # conftest's `dash`: built once for the module
 
 
 SETTINGS = [

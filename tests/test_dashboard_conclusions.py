@@ -2,7 +2,6 @@
 the track's acceleration against speed, each line railnb's physics."""
 
 
-import matplotlib.pyplot as plt
 import numpy as np
 import pytest
 
@@ -19,12 +18,7 @@ from railnb.dashboards.conclusions import (
 from railnb.presets import CASE_STUDY as CS, LAYER_NAMES
 
 
-@pytest.fixture
-def d():
-    dash = ConclusionsDashboard()
-    yield dash
-    plt.close(dash.fig)
-
+DASHBOARD = ConclusionsDashboard  # conftest's `d`: freshly built for each test
 
 
 def test_the_softer_and_stiffer_tracks_change_the_bed_layers_and_m_track_follows(d):

@@ -9,9 +9,7 @@ from railnb.dashboards.design_map import CONTACT_SPEEDS_KMH, DesignMapDashboard
 from railnb.presets import CASE_STUDY, LAYER_NAMES
 
 
-@pytest.fixture(scope="module")
-def dash():
-    return DesignMapDashboard()
+DASHBOARD = DesignMapDashboard  # conftest's `dash`: built once for the module
 
 
 def physics_track(v):

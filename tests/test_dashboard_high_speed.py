@@ -2,7 +2,6 @@
 both forces against railnb's, the track from the layers, the paper's T_n as an extra mass."""
 
 
-import matplotlib.pyplot as plt
 import numpy as np
 import pytest
 
@@ -12,12 +11,7 @@ from railnb.dashboards.high_speed import COMPUTED, PAPER, PAPER_924, HighSpeedDa
 from railnb.presets import CASE_STUDY as CS
 
 
-@pytest.fixture
-def d():
-    dash = HighSpeedDashboard()
-    yield dash
-    plt.close(dash.fig)
-
+DASHBOARD = HighSpeedDashboard  # conftest's `d`: freshly built for each test
 
 
 def physics(dash):

@@ -75,21 +75,21 @@ def test_the_walk_finds_a_widget_that_is_not_shown():
 # -- the layout is the browser's: classes, no pixel widths on the controls ----------------------
 
 
-def test_widget_tree_carries_the_layout_classes(any_dashboard):
-    root = any_dashboard.widget
-    shown = _reachable(root)
+def test_widget_tree_carries_the_layout_classes(any_dashboard_to_read):
+    d = any_dashboard_to_read
+    shown = _reachable(d.widget)
     classes = {c for w in shown.values() if isinstance(w, widgets.DOMWidget) for c in w._dom_classes}
     assert {"railnb-dashboard", "railnb-body", "railnb-panel", "railnb-controls", "railnb-readout",
             "railnb-figure", "railnb-message"} <= classes
     fits = [w for w in shown.values() if isinstance(w, FigureFit)]
-    assert len(fits) == 1 and fits[0] is any_dashboard.figure_fit
-    assert fits[0].preferred == round(any_dashboard.fig.get_figwidth() * any_dashboard.fig.dpi)
+    assert len(fits) == 1 and fits[0] is d.figure_fit
+    assert fits[0].preferred == round(d.fig.get_figwidth() * d.fig.dpi)
 
 
-def test_no_control_has_a_fixed_pixel_width(any_dashboard):
+def test_no_control_has_a_fixed_pixel_width(any_dashboard_to_read):
     """Widths come from the style sheet (the longest label, the room there is), not from
     pixel widths tuned to today's labels."""
-    for name, control in any_dashboard.controls.items():
+    for name, control in any_dashboard_to_read.controls.items():
         assert control.layout.width in (None, ""), (name, control.layout.width)
         width = getattr(control.style, "description_width", "")
         assert not str(width).endswith("px"), (name, width)
@@ -102,8 +102,8 @@ def test_the_style_sheet_keeps_labels_and_readouts_whole():
     assert "auto-fill" in STYLE and "flex-flow: row wrap" in STYLE  # columns and rows by room
 
 
-def test_readout_cells_do_not_wrap(any_dashboard):
-    text = any_dashboard.readout.value
+def test_readout_cells_do_not_wrap(any_dashboard_to_read):
+    text = any_dashboard_to_read.readout.value
     assert text.count("<td") == 2 * text.count("<tr>") > 0
     assert text.count("white-space:nowrap") == text.count("<td")
 

@@ -16,9 +16,7 @@ from railnb.dashboards.passage import (
 from railnb.presets import CASE_STUDY, LAYER_NAMES
 
 
-@pytest.fixture(scope="module")
-def dash():
-    return PassageDashboard()
+DASHBOARD = PassageDashboard  # conftest's `dash`: built once for the module
 
 
 CASE_LAYERS = {name: units.n_per_m_to_kn_per_mm(x) for name, x in zip(LAYER_NAMES, CASE_STUDY.layers)}

@@ -19,9 +19,7 @@ CASE_LAYERS = {name: units.n_per_m_to_kn_per_mm(x) for name, x in zip(LAYER_NAME
 LOW = "German low disturbance"
 
 
-@pytest.fixture(scope="module")
-def dash():
-    return RandomTrackDashboard()
+DASHBOARD = RandomTrackDashboard  # conftest's `dash`: built once for the module
 
 
 def physics_track(v):

@@ -35,21 +35,22 @@ def test_no_slider_is_decorative(dashboard):
         dashboard.set(**{name: original})
 
 
-def test_sliders_bounded_with_units(dashboard):
-    for name, control in dashboard.controls.items():
+def test_sliders_bounded_with_units(dashboard_to_read):
+    for name, control in dashboard_to_read.controls.items():
         if hasattr(control, "min"):
             assert control.min < control.max and control.min <= control.value <= control.max
             if name not in ("damping_ratio",):
                 assert "[" in control.description, f"{name} has no unit"
 
 
-def test_update_is_timed_and_fast_enough(dashboard):
+def test_every_update_is_timed(dashboard):
+    """Each slider move records how long its update and redraw took (``Dashboard.timings``);
+    how fast that is, the benchmarks measure (benchmarks/dashboards.py), not a test."""
     name, control = next((k, c) for k, c in dashboard.controls.items() if hasattr(c, "min"))
     for frac in np.linspace(0.1, 0.9, 9):
         dashboard.set(**{name: control.min + frac * (control.max - control.min)})
     assert len(dashboard.timings) == 9
-    # Not a timing assertion (benchmarks measure speed): only that it was recorded.
-    assert all(t > 0 for t in dashboard.timings)
+    assert all(0 < t < float("inf") for t in dashboard.timings)
 
 
 def test_extreme_slider_values_never_show_silent_nan(any_dashboard):
@@ -105,16 +106,32 @@ def test_equation_of_motion_parts_sum_and_match_physics():
     np.testing.assert_allclose(d.steady.get_ydata() + d.transient.get_ydata(), total, atol=1e-12)
 
 
+def _exact_resonance_wavelength(d):
+    """The wavelength nearest V·T_n at which railnb.motion refuses the undamped steady state:
+    exact resonance in floating point (searched over the floats next to V·T_n)."""
+    V, _, a, _, h, m_nsm, m_track = d.args()
+    start = float(V * d.track().natural_period)
+    for steps in range(64):
+        for direction in (np.inf, -np.inf):
+            lam = start
+            for _ in range(steps):
+                lam = float(np.nextafter(lam, direction))
+            try:
+                motion.steady_state(0.0, V, lam, a, 0.0, h, m_nsm, m_track)
+            except ValueError:
+                return lam
+    raise AssertionError(f"no wavelength within 64 floats of V·T_n = {start!r} m is exact resonance")
+
+
 def test_equation_of_motion_exact_resonance_shows_message():
+    """Undamped at exact resonance (T₁ = T_n to the last bit), the steady state and the transient
+    are unbounded: the dashboard says so, and still plots their sum, which is finite."""
     d = EquationOfMotionDashboard()
-    d.set(damping_ratio=0.0)
-    # speed so that T1 = Tn exactly: V = λ/Tn, with λ chosen to put V on the slider.
-    Tn = d.track().natural_period
-    d.set(speed=200.0)
-    d.set(wavelength=float(units.kmh_to_ms(200.0) * Tn))
-    V, lam, *_ = d.args()
-    if lam / V == Tn:  # exact float equality reached: the parts are unbounded
-        assert "resonance" in d.message.value
+    d.set(damping_ratio=0.0, speed=200.0)
+    lam = _exact_resonance_wavelength(d)
+    d.set(wavelength=lam)
+    assert d.args()[1] == lam  # the slider kept the wavelength to the last bit
+    assert "resonance" in d.message.value
     assert np.all(np.isfinite(d.total.get_ydata()))
 
 
@@ -136,12 +153,12 @@ def test_isolated_defect_defaults_give_the_papers_n_25():
 # HighSpeedDashboard and ConclusionsDashboard: tests/test_dashboard_high_speed.py, _conclusions.py.
 
 
-def test_export_round_trip(dashboard, tmp_path):
+def test_export_round_trip(dashboard_to_read, tmp_path):
     from railnb import export
 
-    table = dashboard.export_table()
+    table = dashboard_to_read.export_table()
     assert table
-    (path,) = export.export_dashboard(dashboard, tmp_path, ("csv",))
+    (path,) = export.export_dashboard(dashboard_to_read, tmp_path, ("csv",))
     back = export.read_csv(path)
     assert list(back) == list(table)
     for name, (unit, values) in table.items():
@@ -206,11 +223,11 @@ def _moves_show_full_draws(dashboard):
     return expected
 
 
-def test_legend_frames_are_whole(any_dashboard):
+def test_legend_frames_are_whole(any_dashboard_to_read):
     """The legends are kept as pixels over the blitted artists: their frame must survive
     whole, the edge stroked half outside the legend's box included (it once lost its
     right edge)."""
-    dashboard = any_dashboard
+    dashboard = any_dashboard_to_read
     canvas = dashboard.fig.canvas
     canvas.draw()
     pixels = np.asarray(canvas.buffer_rgba())

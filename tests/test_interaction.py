@@ -19,16 +19,6 @@ V300 = 300 / 3.6
 
 
 @pytest.fixture(scope="module")
-def case_track():
-    return interaction.DiscreteTrack.from_case(CASE_STUDY)
-
-
-@pytest.fixture(scope="module")
-def wheel():
-    return interaction.Wheel(1000.0, Q)
-
-
-@pytest.fixture(scope="module")
 def paper_run(case_track, wheel):
     """The paper's case: 300 km/h over its 5.35 m dip, here 1 mm deep."""
     return interaction.run(case_track, wheel, V300, interaction.cosine_dip(5.35, 1e-3))

@@ -21,16 +21,6 @@ Q = CASE_STUDY.Q
 
 
 @pytest.fixture(scope="module")
-def case_track():
-    return interaction.DiscreteTrack.from_case(CASE_STUDY)
-
-
-@pytest.fixture(scope="module")
-def wheel():
-    return interaction.Wheel(1000.0, Q)
-
-
-@pytest.fixture(scope="module")
 def one_dof(case_track, wheel):
     return model_comparison.equivalent_one_dof(case_track, wheel)
 

@@ -49,8 +49,12 @@ def test_notebooks_are_committed_without_outputs_and_keep_their_kernel():
 
 
 def test_environment_is_pinned():
+    """Every requirement is pinned, but railnb itself (-e .) and the folders of this repository
+    that it installs as packages (./jupyter-config), which are versioned with it."""
     lines = [line.split("#")[0].strip() for line in (ROOT / "environment.txt").read_text().splitlines()]
-    reqs = [line for line in lines if line and not line.startswith("-e")]
+    local = [line for line in lines if line.startswith("./")]
+    assert all((ROOT / line / "pyproject.toml").is_file() for line in local), local
+    reqs = [line for line in lines if line and not line.startswith("-e") and line not in local]
     assert reqs and all("==" in r for r in reqs), reqs
     names = {r.split("==")[0].lower() for r in reqs}
     assert {"numpy", "scipy", "matplotlib", "ipywidgets", "ipympl", "jupyterlab", "nbval", "pytest",
@@ -86,3 +90,10 @@ def test_nothing_cites_the_project_notes_that_are_not_in_the_repository():
         for path in (ROOT / folder).rglob("*"):
             if path.suffix in (".py", ".md", ".ipynb") and path.is_file():
                 assert notes not in path.read_text(encoding="utf-8"), path
+
+
+def test_every_slow_test_listed_in_conftest_exists(request):
+    """tests/conftest.py marks the tests of its SLOW list ``slow`` (the inner loop of README
+    leaves them out); a test renamed or removed must leave the list too."""
+    stale = getattr(request.config, "railnb_stale_slow", [])
+    assert not stale, f"tests/conftest.py SLOW names no test: {stale}"

@@ -1,4 +1,5 @@
-"""Real-browser tests: a JupyterLab and a Voilà server per session, driven by headless Chromium.
+"""Real-browser tests: a JupyterLab and a Voilà server per test process (each pytest-xdist worker
+that runs browser tests starts its own), driven by headless Chromium.
 
 Debian's Chromium (``/usr/bin/chromium``) is driven by the ``playwright`` Python package; its own
 browser download (``playwright install``) is never used.  Outside CI a machine without Chromium
@@ -27,12 +28,6 @@ REPO = Path(__file__).resolve().parents[2]
 NOTEBOOKS = Path(os.environ.get("RAILNB_BROWSER_NOTEBOOKS") or REPO / "notebooks").resolve()
 ARTIFACTS = REPO / "test-artifacts"
 IN_CI = os.environ.get("CI", "").strip().lower() == "true"
-
-
-def pytest_configure(config):
-    # the test modules mark themselves `browser` (so `-m "not browser"` leaves them out); the
-    # marker is registered here, not in pyproject.toml
-    config.addinivalue_line("markers", "browser: real-browser test (headless Chromium + Jupyter servers)")
 
 
 def notebook_names() -> list[str]:

@@ -10,11 +10,7 @@ from __future__ import annotations
 
 import time
 
-import pytest
-
 from .conftest import artifact_path, assert_no_errors, readout_text
-
-pytestmark = pytest.mark.browser
 
 NAME = "10_is_this_defect_acceptable.ipynb"
 LOAD_TIMEOUT = 240_000  # ms: Voilà runs the whole notebook before the page has loaded

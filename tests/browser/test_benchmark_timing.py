@@ -17,8 +17,6 @@ from benchmarks import browser as bench
 from benchmarks import browser_tab as timing
 from benchmarks import lab
 
-pytestmark = pytest.mark.browser
-
 
 @pytest.fixture(scope="module")
 def baseline_tab(browser, tmp_path_factory):

@@ -1,7 +1,8 @@
 """Every notebook in JupyterLab, as a person uses it: Run All Cells from the Run menu, no cell
 shows an error, the widgets render, and dragging a slider moves its readout and the figure;
 the dashboard fits the notebook's width on a laptop's and a desktop's screen, file browser
-open or closed; the export buttons download the files to the browser.
+open or closed; the export buttons download the files to the browser. And JupyterLab as
+README's command starts it opens without asking about Jupyter's news.
 
 One JupyterLab server serves the session (see conftest.py); each notebook gets a fresh browser
 context, is opened and run once, for all the tests of it, as ``benchmarks/lab.py`` does it
@@ -10,12 +11,15 @@ context, is opened and run once, for all the tests of it, as ``benchmarks/lab.py
 
 from __future__ import annotations
 
+import json
+import shutil
 import time
+import urllib.request
 from types import SimpleNamespace
 
 import pytest
 
-from benchmarks.lab import open_notebook, run_all_cells, show_file_browser
+from benchmarks.lab import jupyterlab_as_in_readme, open_notebook, run_all_cells, show_file_browser
 
 from .conftest import (
     VIEWPORTS,
@@ -35,8 +39,6 @@ from .conftest import (
     screenshot_dashboard,
     wait_figures_fitted,
 )
-
-pytestmark = pytest.mark.browser
 
 # The notebook's kernel while nobody touches it: one status sample every 50 ms.
 _KERNEL_STATUS_SAMPLES_JS = r"""
@@ -140,3 +142,63 @@ def test_export_downloads_in_jupyterlab(opened):
     check_exported_files(files, f"{opened.name} in JupyterLab")
     assert "sent to your browser" in opened.notebook.locator(".railnb-export").first.inner_text()
     assert exported_on_server(opened.server.root) == opened.files_before
+
+
+# What JupyterLab notifies: the toasts on the page (a prompt such as "Would you like to get
+# notified about official Jupyter news?") and the count of the status bar's notification centre.
+_NOTIFICATIONS_JS = r"""
+() => ({
+  toasts: [...document.querySelectorAll(".Toastify__toast")].map((t) => (t.innerText || "").trim()),
+  count: ((document.querySelector(".jp-Notification-Status-Text") || {}).textContent || "").trim(),
+})
+"""
+
+_NOTIFICATION_SETTINGS = "/lab/api/settings/@jupyterlab/apputils-extension:notification"
+
+
+@pytest.fixture
+def readme_lab(request, browser, tmp_path_factory, notebook_copy):
+    """JupyterLab as README's command starts it (a copy of the repository's notebooks/ in a
+    folder of its own), and a fresh page."""
+    root, home = tmp_path_factory.mktemp("readme-root"), tmp_path_factory.mktemp("readme-home")
+    shutil.copytree(notebook_copy, root / "notebooks")
+    with jupyterlab_as_in_readme(root, home) as server:
+        context, page, console = new_page(browser)
+        yield server, page
+        save_failure(request, page, console)
+        context.close()
+
+
+def test_jupyterlab_opens_without_asking_about_news(readme_lab):
+    """README's ``jupyter lab notebooks/00_map.ipynb``, run where ``pip install -r environment.txt``
+    installed railnb's JupyterLab defaults (jupyter-config/): the map opens, and JupyterLab asks
+    nothing, about Jupyter's news or a newer version. Then the check is shown to see such a
+    prompt: with the user's setting set to ask again, the prompt is there."""
+    server, page = readme_lab
+    open_notebook(page, server, "00_map.ipynb")  # `jupyter lab <file>` serves the file's folder
+    time.sleep(2.0)  # the prompt comes once the app is restored: by now it would be there
+    shown = page.evaluate(_NOTIFICATIONS_JS)
+    settings = _get_json(server, _NOTIFICATION_SETTINGS)
+    defaults = {k: v.get("default") for k, v in settings["schema"]["properties"].items()}
+    assert not shown["toasts"] and shown["count"] == "0", (
+        f"JupyterLab notifies on opening: {shown}; its notification defaults {defaults}, the user's "
+        f"{settings['settings']}. Is jupyter-config/ installed here (pip install -r environment.txt)?")
+    # the defaults are railnb's (jupyter-config/), no user's setting made them
+    assert (defaults["fetchNews"], defaults["checkForUpdates"], settings["settings"]) == ("false", False, {})
+
+    _put_json(server, _NOTIFICATION_SETTINGS, {"raw": json.dumps({"fetchNews": "none"})})
+    page.reload(wait_until="domcontentloaded")
+    page.locator(".Toastify__toast", has_text="Jupyter news").first.wait_for(timeout=60_000)
+
+
+def _get_json(server, path):
+    req = urllib.request.Request(server.url(path))
+    with urllib.request.urlopen(req, timeout=30) as resp:
+        return json.loads(resp.read())
+
+
+def _put_json(server, path, data):
+    req = urllib.request.Request(server.url(path), data=json.dumps(data).encode(), method="PUT",
+                                 headers={"Content-Type": "application/json"})
+    with urllib.request.urlopen(req, timeout=30) as resp:
+        assert resp.status in (200, 204), resp.status

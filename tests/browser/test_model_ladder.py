@@ -15,8 +15,6 @@ import pytest
 
 from .conftest import NOTEBOOKS, assert_no_errors, drag_slider, wait_canvas_changed, wait_canvas_stable
 
-pytestmark = pytest.mark.browser
-
 NAME = "09_where_the_model_holds.ipynb"
 LOAD_TIMEOUT = 300_000  # ms: Voilà runs the whole notebook (beam-model runs included) before it shows
 RESULT_TIMEOUT = 120_000  # ms: the release delay, the two worker runs (their first start imports railnb)

@@ -35,8 +35,6 @@ from .conftest import (
     wait_figures_fitted,
 )
 
-pytestmark = pytest.mark.browser
-
 LOAD_TIMEOUT = 240_000  # ms: Voilà executes the whole notebook before the page has loaded
 LANDING = "app.ipynb"
 
