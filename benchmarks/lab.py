@@ -36,6 +36,7 @@ __all__ = [
     "launch_chromium",
     "Server",
     "jupyterlab",
+    "jupyterlab_as_in_readme",
     "voila",
     "notebook_code",
     "builds_widgets",
@@ -255,6 +256,27 @@ def jupyterlab(root: Path, home: Path, *, extra_args=(), env=None):
         *extra_args,
     ]  # fmt: skip
     with serving("jupyterlab", cmd, home, root, port, token, "/api/status", env) as server:
+        yield server
+
+
+@contextmanager
+def jupyterlab_as_in_readme(root: Path, home: Path, notebook: str = "notebooks/00_map.ipynb"):
+    """JupyterLab as README's command starts it, ``jupyter lab notebooks/00_map.ipynb`` in
+    ``root`` (a copy of the repository's root): no settings of its own, only what the
+    environment holds (railnb's defaults among them, jupyter-config/), and the folders of
+    :func:`isolated_env`, so that a developer's own settings do not leak in. Only what a
+    server needs to be driven is added: no browser, 127.0.0.1, a free port and a token."""
+    port, token = free_port(), secrets.token_hex(24)
+    cmd = [
+        sys.executable, "-m", "jupyterlab", notebook,
+        "--no-browser",
+        "--ServerApp.ip=127.0.0.1",
+        f"--ServerApp.port={port}",
+        "--ServerApp.port_retries=0",
+        f"--IdentityProvider.token={token}",
+        *_root_flag(),
+    ]  # fmt: skip
+    with serving("jupyterlab-as-in-readme", cmd, home, root, port, token, "/api/status") as server:
         yield server
 
 
