@@ -4,12 +4,14 @@
     python -m benchmarks.run --quick            # tiny sizes: a smoke run
     python -m benchmarks.run --only passage dashboards:passage browser:03
     python -m benchmarks.run --profile design_map   # pyinstrument (or cProfile) of one path
-    python -m benchmarks.run --render benchmarks/results/browser   # latest.md again from .json
+    python -m benchmarks.run --render benchmarks/results/browser   # latest.md again from its .json
 
 Benchmarks, not timed tests: the machine is shared and noisy, so every figure is a
 median over repeated runs, and every ratio is measured side by side in the same run
 (baseline and railnb interleaved, their order alternating). The full run writes
-``benchmarks/results/latest.md``, ``latest.json`` and ``design_map_scaling.png``;
+``benchmarks/results/latest.md``, ``latest.json`` and ``design_map_scaling.png``; the
+Markdown and the plot are committed, the JSON is not (.gitignore): it stays with the
+machine that ran it, for ``--render``;
 ``--quick`` and ``--only`` runs write to a temporary folder unless ``--out`` is given,
 so that a partial run never replaces the published figures.
 
