@@ -303,28 +303,32 @@ def sampled(values, step: float, short: float, long: float, reading: Reading, pa
     if fs <= 2.0 / short_c:
         raise ValueError(f"step [m] must be below {short_c / 2:.6g} (half the low-pass cut-off wavelength "
                          f"{short_c:.6g} m, the Nyquist limit) for this band; got {step!r}")
-    sos = _sections(reading.order, float(short_c), float(long_c), float(fs)).copy()  # scipy's want it writable
+    sos, zi = (a.copy() for a in _sections(reading.order, float(short_c), float(long_c), float(fs)))  # writable
     width = int(np.ceil((3.0 * long if pad is None else float(pad)) / step))
     width = min(width, x.size - 1)
     extended = np.pad(x, width, mode="reflect") if width > 0 else x
+    # forward from the steady state of the first sample, and for zero phase backward from the last's:
+    # scipy's sosfiltfilt(padtype=None), with the steady state designed once (a third of its time)
+    y, _ = signal.sosfilt(sos, extended, zi=zi * extended[0])
     if reading.phase == "zero":
-        y = signal.sosfiltfilt(sos, extended, padtype=None)
-    else:
-        zi = signal.sosfilt_zi(sos) * extended[0]
-        y, _ = signal.sosfilt(sos, extended, zi=zi)
+        y, _ = signal.sosfilt(sos, y[::-1], zi=zi * y[-1])
+        y = y[::-1]
     return y[width:width + x.size] if width > 0 else y
 
 
 @lru_cache(maxsize=32)
 def _sections(order, short_c, long_c, fs):
-    """The digital filters of :func:`sampled` as second-order sections, designed once per band, reading and
-    step: the design (0.8 ms) cost more than filtering a dip's thousand samples (0.1 ms)."""
+    """The digital filters of :func:`sampled` as second-order sections, and their steady state per unit
+    input, designed once per band, reading and step: the design (0.8 ms) cost more than filtering a dip's
+    thousand samples (0.1 ms)."""
     from scipy import signal
 
     sos = np.vstack([signal.butter(order, 1.0 / long_c, "highpass", fs=fs, output="sos"),
                      signal.butter(order, 1.0 / short_c, "lowpass", fs=fs, output="sos")])
-    sos.setflags(write=False)  # kept: :func:`sampled` hands out copies
-    return sos
+    zi = signal.sosfilt_zi(sos)
+    for a in (sos, zi):
+        a.setflags(write=False)  # kept: :func:`sampled` hands out copies
+    return sos, zi
 
 
 def sampled_peak(wavelength: float, short: float, long: float, reading: Reading, points=100):
