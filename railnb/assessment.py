@@ -83,6 +83,7 @@ __all__ = [
     "LIFT_OFF",
     "ALLOWABLE",
     "CLASS_SPEED",
+    "class_speed_criterion",
     "Input",
     "Assessment",
     "assess",
@@ -865,6 +866,19 @@ def _force_text(which, unfiltered, filtered, reading):
             else f"the force {_FILTER_TEXT}, as asked ({other})")
 
 
+def class_speed_criterion(track_class, traffic="passenger"):
+    """(the criterion's name, the speed limit) of an FRA class's maximum speed (49 CFR 213.9, 213.307).
+
+    >>> name, limit = class_speed_criterion(6)
+    >>> name, round(limit.value * 3.6, 1)
+    ('FRA class maximum speed: 49 CFR 213.307, class 6, trains', 177.0)
+    """
+    track_class = limits.check_track_class(track_class)
+    class_speed = limits.fra_class_speed(track_class, limits.check_traffic(traffic))
+    traffic_text = "trains" if track_class >= 6 else f"{traffic} trains"
+    return f"{CLASS_SPEED}: {class_speed.rows[0].rule}, class {track_class}, {traffic_text}", class_speed
+
+
 def assess(wavelength, sagitta, speed, case=presets.CASE_STUDY, vehicle=None, *, track_class=None,
            traffic="passenger", rails=None, insulated_joint=False, curve=None, damping_ratio=0.0,
            convention="strictest", model="auto", force_reading="strictest"):
@@ -1055,10 +1069,8 @@ def assess(wavelength, sagitta, speed, case=presets.CASE_STUDY, vehicle=None, *,
                                       curve=curve_values or None, convention=convention)
     criteria += [c for c in geometry if c.name != limits.BANE_NOR_CRITERION]
     if track_class is not None:
-        class_speed = limits.fra_class_speed(track_class, traffic)
-        traffic_text = "trains" if track_class >= 6 else f"{traffic} trains"
-        criteria.append(limits.compare(f"{CLASS_SPEED}: {class_speed.rows[0].rule}, class {track_class}, "
-                                       f"{traffic_text}", "line speed", V, class_speed))
+        name, class_speed = class_speed_criterion(track_class, traffic)
+        criteria.append(limits.compare(name, "line speed", V, class_speed))
     criteria += [c for c in geometry if c.name == limits.BANE_NOR_CRITERION]
 
     sources = _case_sources(case)

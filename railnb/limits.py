@@ -131,6 +131,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass, field
 from functools import lru_cache
+from pathlib import Path
 from typing import NamedTuple
 
 import numpy as np
@@ -179,6 +180,9 @@ __all__ = [
     "strictest_band_value",
     "d1_mean_to_peak",
     "d2_mean_to_peak",
+    "D1_TABLE_FILE",
+    "tabled_d1_factor",
+    "fra_criterion_name",
     "fra_allowable_sagitta",
     "en13848_allowable_sagitta",
     "bane_nor_allowable_sagitta",
@@ -1510,6 +1514,79 @@ def strictest_band_value(wavelength, sagitta, band="D1", readings=PLAUSIBLE_READ
                      as_output(sagitta * own), len(readings))
 
 
+#: The shipped table of the strictest D1 factor (:func:`tabled_d1_factor`), made by
+#: ``python -m scripts.band_table`` (:func:`write_d1_table`).
+D1_TABLE_FILE = Path(__file__).resolve().parent / "data" / "d1_strictest.csv"
+#: The ratio between neighbouring wavelengths of that table, and its range. [-], [m]
+D1_TABLE_RATIO, D1_TABLE_RANGE = 1.01, (0.5, LONGEST_WAVELENGTH)
+
+
+def d1_table_wavelengths():
+    """The wavelengths of the strictest-D1 table: λ_k = 1.01^k over 0.5–500 m, whole k. [m]"""
+    step = np.log(D1_TABLE_RATIO)
+    k = np.arange(np.ceil(np.log(D1_TABLE_RANGE[0]) / step), np.floor(np.log(D1_TABLE_RANGE[1]) / step) + 1)
+    return np.exp(k * step)
+
+
+def write_d1_table(path=D1_TABLE_FILE):
+    """Write the strictest D1 factor, max over :data:`PLAUSIBLE_READINGS` of D1(λ, α = 1), at
+    :func:`d1_table_wavelengths` (CSV with a units row). Returns the path."""
+    from . import export
+
+    lam = d1_table_wavelengths()
+    factor = band_readings(lam).max(axis=0)
+    return export.write_csv(path, {"wavelength": ("m", lam), "d1_per_sagitta": ("-", factor)})
+
+
+@lru_cache(maxsize=1)
+def _d1_table():
+    from . import export
+
+    t = export.read_csv(D1_TABLE_FILE)
+    if t.get("wavelength", (None,))[0] != "m" or t.get("d1_per_sagitta", (None,))[0] != "-":
+        raise ValueError(f"{D1_TABLE_FILE}: columns 'wavelength' [m] and 'd1_per_sagitta' [-] expected; "
+                         "remake it with python -m scripts.band_table")
+    log_lam, log_d = np.log(t["wavelength"][1]), np.log(t["d1_per_sagitta"][1])
+    for values in (log_lam, log_d):
+        values.setflags(write=False)
+    return log_lam, log_d
+
+
+def tabled_d1_factor(wavelength):
+    """The strictest D1 factor, max over :data:`PLAUSIBLE_READINGS` of D1(λ, α = 1), read off the shipped table. [-]
+
+    Log–log interpolation between wavelengths 1 % apart: within 2e-4 of
+    ``band_readings(λ).max(axis=0)`` (tested), in microseconds per dip instead of milliseconds
+    — for ranking many dips (:mod:`railnb.ranking`); a verdict on one dip
+    (:func:`geometry_checks`) computes it.
+
+    Parameters
+    ----------
+    wavelength : array_like
+        λ within the table, 0.5–500 m. [m]
+
+    Examples
+    --------
+    >>> round(float(tabled_d1_factor(20.0)), 4), round(float(band_readings(20.0).max()), 4)
+    (0.4391, 0.4391)
+    """
+    wavelength = check("wavelength", wavelength, "m", D1_TABLE_RANGE[0], D1_TABLE_RANGE[1],
+                       hint="The shipped table of the strictest D1 factor covers 0.5–500 m; "
+                            "railnb.limits.band_readings computes it anywhere.")
+    log_lam, log_d = _d1_table()
+    return as_output(np.exp(np.interp(np.log(np.asarray(wavelength, dtype=float)), log_lam, log_d)))
+
+
+def fra_criterion_name(limit, track_class, name):
+    """The name of an FRA row as a criterion: rule, class and what it limits.
+
+    >>> lim = fra_limits(5)["62 ft chord"]
+    >>> fra_criterion_name(lim, 5, "62 ft chord")
+    '49 CFR 213.63 class 5, 62 ft chord'
+    """
+    return f"{limit.rows[0].rule} class {track_class}, {name}"
+
+
 def _band_value(wavelength, sagitta, band, convention):
     """(D [m], the reading text) by ``convention`` ("strictest", "railnb" or a Reading)."""
     if isinstance(convention, str) and convention == _STRICTEST:
@@ -1859,7 +1936,7 @@ def geometry_checks(wavelength, sagitta, speed, track_class=None, *, rails="both
         track_class = _track_class(track_class)
         for name, lim in fra_limits(track_class, rails=rails, curved=curved, cant_deficiency=cant).items():
             value, quantity = fra_quantity(name, wavelength, sagitta)
-            checks.append(compare(f"{lim.rows[0].rule} class {track_class}, {name}", quantity, value, lim,
+            checks.append(compare(fra_criterion_name(lim, track_class, name), quantity, value, lim,
                                   allowable_sagitta=float(lim.value) / float(_fra_factor(name, wavelength))))
     if insulated_joint:
         lim = bane_nor_joint_dip_limit(speed)
