@@ -35,15 +35,28 @@ def test_every_dip_planted_is_found_judged_and_ranked(screened):
         assert row["wavelength"] == pytest.approx(wavelength, rel=0.25)
         assert row["sagitta"] == pytest.approx(sagitta, rel=0.3)
     assert table["utilisation"].is_monotonic_decreasing  # the hotspot list: worst first
-    # each row is the assessment of its fitted dip at the line speed
+    # each row is the assessment of its fitted dip at the line speed: computed by assess where ``exact``, read off
+    # the tables within 1 % elsewhere, and then sure to pass
     for index, row in table.iterrows():
-        a = screened.assessments[index]
+        a = screened.assessment(index)
         rails = "both" if row["rail"] == "both" else "one"
         again = assessment.assess(row["wavelength_used"], row["sagitta_used"], V, track_class=4, rails=rails)
-        assert a.utilisation == pytest.approx(again.utilisation, rel=1e-12) == pytest.approx(row["utilisation"])
-        assert row["acceptable"] == a.acceptable == (row["utilisation"] <= 1 and a.acceptable)
-        assert row["governed_by"] == a.governing.name
-        assert row["contact_force"] == pytest.approx(a.criterion(assessment.WHEEL_FORCE).value)
+        assert a.utilisation == pytest.approx(again.utilisation, rel=1e-12)
+        tolerance = 1e-9 if row["exact"] else 0.01
+        assert row["utilisation"] == pytest.approx(a.utilisation, rel=tolerance)
+        assert row["contact_force"] == pytest.approx(a.criterion(assessment.WHEEL_FORCE).value, rel=tolerance)
+        assert row["allowable_sagitta"] == pytest.approx(a.governing.allowable_sagitta, rel=tolerance)
+        assert row["acceptable"] == a.acceptable
+        if row["exact"]:
+            assert row["governed_by"] == a.governing.name
+        else:
+            assert a.acceptable and a.utilisation < 1 - 0.01
+            searched = assessment.allowable_speed(row["wavelength_used"], row["sagitta_used"], track_class=4,
+                                                  rails=rails, speed_range=(5 / 3.6, V))
+            assert row["allowable_speed"] == pytest.approx(searched.speed) == pytest.approx(V)
+            close = sorted(c.allowable_sagitta for c in a.criteria if np.isfinite(c.allowable_sagitta))
+            if close[1] > 1.02 * close[0]:  # one criterion clearly governs
+                assert row["governed_by"] == a.governing.name
         assert row["allowable_speed"] <= V * (1 + 1e-12)
 
 
@@ -80,7 +93,8 @@ def test_a_wavelength_the_system_cannot_resolve_is_judged_at_its_worst():
     candidates = np.asarray(row["consistent"])
     # the one used is the worst of the consistent ones
     worst = max(assessment.assess(lam, alpha, slow, rails="one").utilisation for lam, alpha in candidates.T)
-    assert row["utilisation"] == pytest.approx(worst, rel=1e-9)
+    assert row["utilisation"] == pytest.approx(worst, rel=1e-9 if row["exact"] else 0.01)
+    assert s.assessment(s.defects.index[0]).utilisation == pytest.approx(worst, rel=1e-9)
 
 
 def test_chunks_give_the_same_defects_as_one_piece(line, screened):
@@ -160,3 +174,18 @@ def test_bad_input_names_what_it_got():
         screen(rec, V, track_class=12)
     with pytest.raises(ValueError, match=r"report_from \[-\] must be .*\(0, 1\]; got 1.5"):
         default_threshold("raw", V, report_from=1.5)
+
+
+def test_a_failing_dip_and_one_near_its_limit_are_judged_by_assess():
+    """The tables decide only what they cannot turn: a fail (its speed restriction is a decision), and a dip
+    within the band of its limit, get assess's verdict and allowable speed."""
+    from railnb import ranking
+
+    lam, speed = 12.0, 160 / 3.6
+    allowed = assessment.assess(lam, 0.01, speed, track_class=6).governing.allowable_sagitta
+    rec = synthetic(2000.0, spectrum=None, dips=[(500.0, lam, 1.6 * allowed, "both"), (1000.0, lam, allowed, "both"),
+                                                  (1500.0, lam, 0.5 * allowed, "both")])
+    table = screen(rec, speed, track_class=6).defects.set_index("chainage").sort_index()
+    assert list(table["exact"]) == [True, True, False]
+    assert not table["acceptable"].iloc[0] and table["allowable_speed"].iloc[0] < speed
+    assert abs(table["utilisation"].iloc[1] - 1.0) <= ranking.BAND

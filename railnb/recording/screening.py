@@ -52,7 +52,7 @@ import numpy as np
 import pandas as pd
 from scipy import constants
 
-from .. import assessment, limits, model_comparison, presets, track
+from .. import assessment, limits, model_comparison, presets, ranking, track
 from .._validation import check
 from .measuring import find_defects, searched_measurement, searched_signal, wavelength_bounds
 from .records import Recording, read_csv
@@ -70,7 +70,7 @@ DEFECT_COLUMNS = {
     "chainage": "m", "rail": "", "wavelength": "m", "sagitta": "m", "residual": "m", "identifiable": "",
     "wavelength_used": "m", "sagitta_used": "m", "contact_force": "N", "allowable_sagitta": "m",
     "allowable_speed": "m/s", "utilisation": "-", "governed_by": "", "acceptable": "", "model": "",
-    "frequency_ratio": "-", "note": "",
+    "frequency_ratio": "-", "note": "", "exact": "",
 }
 _SECTION_STATUS = ("unsourced: the standard deviation of longitudinal level over 200 m sections is EN 13848-6's "
                    "quantity as railnb's notes have it; no quality class is given")
@@ -180,7 +180,8 @@ class Screening:
         ``start``, ``end`` [m], ``rail``, ``std`` [m]: the searched level's standard deviation
         per 200 m section (status in ``sections.attrs``).
     assessments : dict
-        The :class:`railnb.assessment.Assessment` of each defect, by its row's index.
+        The :class:`railnb.assessment.Assessment` of each defect whose verdict assess computed
+        (``exact``), by its row's label; :meth:`assessment` gives any row's.
     speed : float
         The line speed. [m/s]
     threshold : float
@@ -206,6 +207,28 @@ class Screening:
     options: dict = field(default_factory=dict, repr=False)
     unexplained: pd.DataFrame = field(default_factory=pd.DataFrame, repr=False)
 
+    def assessment(self, index) -> assessment.Assessment:
+        """The full verdict of the defect in row ``index`` of :attr:`defects` (its label): every
+        criterion with its value, limit, status and source — :func:`railnb.assessment.assess` of the
+        wavelength and sagitta the verdict used, computed when first asked for a row whose verdict
+        was read off the tables (``exact`` False), and kept."""
+        if index in self.assessments:
+            return self.assessments[index]
+        try:
+            row = self.defects.loc[index]
+        except KeyError:
+            raise ValueError(f"index must be a row label of Screening.defects (0–{len(self.defects) - 1} as "
+                             f"rows are found); got {index!r}") from None
+        o = self.options
+        if not np.isfinite(row["utilisation"]):
+            raise ValueError(f"index: the defect at {row['chainage']:.1f} m was not judged ({row['note']})")
+        a = assessment.assess(float(row["wavelength_used"]), float(row["sagitta_used"]), self.speed, o["case"],
+                              o["vehicle"], track_class=o["track_class"], traffic=o["traffic"],
+                              rails="both" if row["rail"] == "both" else "one", curve=o["curve"],
+                              damping_ratio=o["damping_ratio"])
+        self.assessments[index] = a
+        return a
+
     @property
     def failing(self) -> pd.DataFrame:
         """The defects that are not acceptable, worst first."""
@@ -216,7 +239,7 @@ class Screening:
         layout: names, units, data). Returns the path."""
         table = self.defects[list(DEFECT_COLUMNS)]
         header = pd.DataFrame([list(DEFECT_COLUMNS.values())], columns=list(DEFECT_COLUMNS))
-        body = table.astype({"identifiable": str, "acceptable": str})
+        body = table.astype({"identifiable": str, "acceptable": str, "exact": str})
         path = Path(path)
         path.parent.mkdir(parents=True, exist_ok=True)
         pd.concat([header, body.astype(object)], ignore_index=True).to_csv(path, index=False)
@@ -419,29 +442,93 @@ def screen(rec, speed, case=presets.CASE_STUDY, vehicle=None, *, track_class=Non
         notes.append(f"{len(unexplained)} marks of the searched signal are not explained by a cosine dip (the fitted "
                      "dip's own signal stays under half the threshold): listed apart (Screening.unexplained), not "
                      "judged.")
-    humps = found.attrs.get("humps", 0) if hasattr(found, "attrs") else 0
+    humps = found.attrs.get("humps_left_out", 0)
     if humps:
         notes.append(f"{humps} humps (upward features) were found and left out: railnb judges dips.")
     sections = _sections(rec, searched_signal(rec))
     return Screening(defects, sections, assessments, V, float(threshold), why, tuple(notes), options, unexplained)
 
 
+def _candidates(found):
+    """(row label, λ, α) of every candidate of every defect: its fit, and where λ is not resolved each
+    wavelength consistent with the data with its best sagitta."""
+    rows, lams, alphas = [], [], []
+    for label, lam, alpha, ok, consistent in zip(found.index, found["wavelength"], found["sagitta"],
+                                                 found["identifiable"], found["consistent"]):
+        pairs = [(float(lam), float(alpha))]
+        if not bool(ok):
+            c = np.asarray(consistent, dtype=float)
+            if c.size:
+                pairs += [(float(x), float(a)) for x, a in c.T]
+        for x, a in pairs:
+            rows.append(label)
+            lams.append(x)
+            alphas.append(a)
+    return np.array(rows, dtype=object), np.array(lams), np.array(alphas)
+
+
+def _tabled(found, speed, options):
+    """The verdicts the tables give for sure (:class:`railnb.ranking.Ranking`), by row label: the rows
+    whose every candidate the paper's model judges more than the band from every limit, that pass,
+    and whose dynamics surely pass at every speed below (so that the allowable speed is the line
+    speed's). Returns {label: (λ, α, contact force, allowable sagitta, utilisation, governed by, n)}."""
+    if found.empty:
+        return {}
+    labels, lams, alphas = _candidates(found)
+    rails = np.array(["both" if found.at[label, "rail"] == "both" else "one" for label in labels], dtype=object)
+    inside = (lams >= limits.D1_TABLE_RANGE[0]) & (lams <= limits.D1_TABLE_RANGE[1])
+    if not inside.any():
+        return {}
+    r = ranking.Ranking(lams[inside], rails[inside], options["case"], options["vehicle"],
+                        track_class=options["track_class"], traffic=options["traffic"], curve=options["curve"],
+                        damping_ratio=options["damping_ratio"])
+    j = r.judge(alphas[inside], speed)
+    low = min(5.0 * _KMH, 0.5 * speed)
+    calm = r.surely_pass_below(alphas[inside], speed, low)
+    good = np.zeros(lams.size, dtype=bool)
+    good[inside] = j.sure & j.acceptable
+    at = np.full(lams.size, -1)
+    at[inside] = np.arange(inside.sum())
+    out = {}
+    for label in found.index:
+        mine = np.flatnonzero(labels == label)
+        if not good[mine].all():
+            continue
+        k = mine[int(np.argmax(j.utilisation[at[mine]]))]  # the most unfavourable candidate
+        i = at[k]
+        if not calm[i]:
+            continue
+        out[label] = (float(lams[k]), float(alphas[k]), float(j.contact_force[i]), float(j.allowable_sagitta[i]),
+                      float(j.utilisation[i]), str(j.governed_by[i]), float(j.frequency_ratio[i]), mine.size - 1)
+    return out
+
+
 def _judge(found, speed, options):
-    """The verdict of each defect found, as the table's columns; ranked by utilisation."""
+    """The verdict of each defect found, as the table's columns; ranked by utilisation. Read off the
+    tables where they are sure (:func:`_tabled`), from :func:`railnb.assessment.assess` elsewhere."""
     case, vehicle = options["case"], options["vehicle"]
+    tabled = _tabled(found, speed, options)
     rows, assessments = [], {}
     for i, row in found.iterrows():
+        if i in tabled:
+            lam, alpha, force, allowed, u, governed, n, others = tabled[i]
+            note = str(row.get("note") or "")
+            if others:
+                note = ((note + "; ") if note else "") + (f"λ not resolved: judged at the most unfavourable "
+                                                          f"consistent λ, {lam:.3g} m ({others} considered)")
+            rows.append((lam, alpha, force, allowed, speed, u, governed, True, "paper", n, note, False))
+            continue
         a, lam, alpha, allowed_speed, note = _verdict(row, speed, case, vehicle, options)
         if a is None:
             rows.append((lam, alpha, math.nan, math.nan, allowed_speed, math.inf, "not judged", False, "", math.nan,
-                         note))
+                         note, True))
             continue
         assessments[i] = a
         rows.append((lam, alpha, float(a.criterion(assessment.WHEEL_FORCE).value), float(a.governing.allowable_sagitta),
                      float(allowed_speed), float(a.utilisation), a.governing.name, bool(a.acceptable), a.model,
-                     float(a.value("frequency ratio")), note))
+                     float(a.value("frequency ratio")), note, True))
     columns = ["wavelength_used", "sagitta_used", "contact_force", "allowable_sagitta", "allowable_speed",
-               "utilisation", "governed_by", "acceptable", "model", "frequency_ratio", "note"]
+               "utilisation", "governed_by", "acceptable", "model", "frequency_ratio", "note", "exact"]
     verdicts = pd.DataFrame(rows, columns=columns, index=found.index)
     table = pd.concat([found.drop(columns=[c for c in ("note",) if c in found.columns]), verdicts], axis=1)
     order = table.sort_values(["utilisation", "chainage"], ascending=[False, True]).index
