@@ -189,3 +189,18 @@ def test_a_failing_dip_and_one_near_its_limit_are_judged_by_assess():
     assert list(table["exact"]) == [True, True, False]
     assert not table["acceptable"].iloc[0] and table["allowable_speed"].iloc[0] < speed
     assert abs(table["utilisation"].iloc[1] - 1.0) <= ranking.BAND
+
+
+def test_the_same_defects_judge_again_at_another_speed(screened):
+    again = screened.at(V)
+    pd.testing.assert_frame_equal(again.defects.drop(columns=["consistent"]),
+                                  screened.defects.drop(columns=["consistent"]))
+    faster = screened.at(250 * KMH)
+    assert faster.speed == pytest.approx(250 * KMH) and len(faster.defects) == len(screened.defects)
+    assert set(faster.defects.index) == set(screened.defects.index)  # no search, no fit: the same rows
+    # the class's speed (80 mph for class 4 passengers) fails at 250 km/h: every dip is unacceptable there
+    assert not faster.defects["acceptable"].any()
+    assert any("screen again at this speed" in n for n in faster.notes)
+    assert any(n.endswith("250 km/h.") for n in faster.notes) and not any(n.endswith(f"{V / KMH:.0f} km/h.")
+                                                                          for n in faster.notes)
+    assert screened.csv_text().splitlines()[1].startswith("m,,m,m")

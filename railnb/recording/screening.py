@@ -52,7 +52,7 @@ import numpy as np
 import pandas as pd
 from scipy import constants
 
-from .. import assessment, limits, model_comparison, presets, ranking, track
+from .. import assessment, limits, presets, ranking, track
 from .._validation import check
 from .measuring import find_defects, searched_measurement, searched_signal, wavelength_bounds
 from .records import Recording, read_csv
@@ -90,11 +90,12 @@ def default_threshold(measured, speed, case=presets.CASE_STUDY, vehicle=None, *,
 
     .. math:: b_{thr} = u_{rep}\, \min_{\lambda}\ \alpha^*(\lambda)\, G(\lambda)
 
-    with α*(λ) the smallest allowable sagitta of the criteria at the line speed (the paper's
-    allowable sagitta of the contact force and the inner wheel's lift-off, raised for where its
-    force may be low — divided by :data:`railnb.assessment.LOWPASS_OVERSHOOT`, and below
-    n = :data:`railnb.assessment.PAPER_MODEL_FROM_N` times the shipped map's lowest ratio —, EN
-    13848-5 D1 by the strictest reading, FRA's class for a dip in one rail) and G(λ) the
+    with α*(λ) the smallest allowable sagitta of the criteria at the line speed
+    (:meth:`railnb.ranking.Ranking.allowable`: the paper's allowable sagitta of the contact force
+    by the stricter reading and of the inner wheel's lift-off — below
+    n = :data:`railnb.assessment.PAPER_MODEL_FROM_N` divided by the shipped map's lowest ratio,
+    where the beam model's force may be higher —, EN 13848-5 D1 by the strictest reading, FRA's
+    class for a dip in one rail) and G(λ) the
     searched signal's peak per unit sagitta (:func:`railnb.limits.band_mean_to_peak` of the
     band, or the chord's factor), over 48 wavelengths log-spaced over the range the searched signal
     shows a dip in: the band's (D1: 3–25 m), or up to twice a chord. A dip outside it is found
@@ -126,7 +127,7 @@ def default_threshold(measured, speed, case=presets.CASE_STUDY, vehicle=None, *,
 
     >>> thr, why = default_threshold("raw", 160 / 3.6)
     >>> round(thr * 1e3, 2), why.split(":")[0]
-    (3.29, 'half of the smallest D1 level a dip reaching its allowable sagitta at 160 km/h makes')
+    (4.11, 'half of the smallest D1 level a dip reaching its allowable sagitta at 160 km/h makes')
     """
     V = float(check("speed", speed, "m/s", 0.0, 300.0 * _KMH * (1 + 1e-12), low_open=True))
     u = float(check("report_from", report_from, "-", 0.0, 1.0, low_open=True))
@@ -137,22 +138,13 @@ def default_threshold(measured, speed, case=presets.CASE_STUDY, vehicle=None, *,
     else:
         lo, hi = (float(w) for w in wavelengths)
     lam = np.geomspace(lo, hi, 48)
-    wheel = assessment.wheel_loads(case, vehicle, curve)
-    Q, m_nsm, semi = wheel.Q, wheel.m_nsm, wheel.semi_static
-    period = float(track.natural_period(case.h_track, m_nsm, case.m_track))
-    lam = lam[lam / (V * period) <= 1000.0]
-    force = assessment.allowable_sagitta(lam, V, Q, case.h_track, m_nsm, case.m_track,
-                                         limits.wheel_force_limit(V, Q), semi, damping_ratio, reading="unfiltered")
-    border = model_comparison.paper_model_border()
-    n = lam / (V * period)
-    low = np.where(n < assessment.PAPER_MODEL_FROM_N, border.lowest_ratio, 1.0)
-    dynamics = np.minimum(force.force_limited / assessment.LOWPASS_OVERSHOOT, force.lift_off) * low
-    allowed = [dynamics, np.asarray(limits.en13848_allowable_sagitta(np.minimum(lam, 500.0), V).value)]
-    if track_class is not None:
-        curved, cant = limits.curve_cant_deficiency(curve)
-        allowed.append(np.asarray(limits.fra_allowable_sagitta(lam, track_class, rails="one", curved=curved,
-                                                               cant_deficiency=cant).value))
-    smallest = np.min(allowed, axis=0) * np.asarray(_gain(m, lam))
+    period = float(track.natural_period(case.h_track, assessment.wheel_loads(case, vehicle, curve).m_nsm,
+                                        case.m_track))
+    lam = lam[(lam / (V * period) <= 1000.0) & (lam >= limits.D1_TABLE_RANGE[0])]
+    r = ranking.Ranking(lam, "one" if track_class is not None else "both", case, vehicle, track_class=track_class,
+                        curve=curve, damping_ratio=damping_ratio)
+    criteria, _, _ = r.allowable(V)
+    smallest = np.min(np.vstack(list(criteria.values())), axis=0) * np.asarray(_gain(m, lam))
     k = int(np.argmin(smallest))
     fraction = "half" if u == 0.5 else f"{u:g} times"
     what = (f"{fraction} of the smallest {m.name} {'level' if m.kind == 'band' else 'mid-ordinate'} a dip reaching its "
@@ -195,6 +187,11 @@ class Screening:
     unexplained : pandas.DataFrame
         Marks of the searched signal whose fitted cosine dip stays under half the threshold in
         the searched signal: no dip of that shape; not judged.
+    found : pandas.DataFrame
+        The defects as found and fitted (:func:`railnb.recording.find_defects`), before any
+        verdict: what :meth:`at` judges again at another speed.
+    measured, step
+        What the recording measured and its step (for the threshold another speed needs).
     """
 
     defects: pd.DataFrame
@@ -206,6 +203,34 @@ class Screening:
     notes: tuple = ()
     options: dict = field(default_factory=dict, repr=False)
     unexplained: pd.DataFrame = field(default_factory=pd.DataFrame, repr=False)
+    found: pd.DataFrame = field(default_factory=pd.DataFrame, repr=False)
+    measured: object = field(default=None, repr=False)
+    step: float = field(default=0.25, repr=False)
+
+    def at(self, speed) -> "Screening":
+        """The same defects judged at another line speed ``speed`` [m/s]: no search and no fit
+        again, the verdicts only (tables, and assess where they cannot decide).
+
+        The threshold stays the one the recording was searched with. At a higher speed a dip
+        under it may reach a utilisation of ``report_from``: the notes then say so, with the
+        threshold that speed would take — screen again there to be sure none is missed.
+        """
+        V = float(check("speed", speed, "m/s", 0.0, 300.0 * _KMH * (1 + 1e-12), low_open=True,
+                        hint="The standards' tables railnb has end at 300 km/h."))
+        o = self.options
+        defects, assessments = _judge(self.found, V, o)
+        notes = [n for n in self.notes if not n.startswith("Allowable speeds are searched up to")]
+        notes.append(f"Allowable speeds are searched up to the line speed, {V / _KMH:.0f} km/h.")
+        if self.measured is not None:
+            needed, _ = default_threshold(self.measured, V, o["case"], o["vehicle"], track_class=o["track_class"],
+                                          curve=o["curve"], damping_ratio=o["damping_ratio"],
+                                          report_from=o["report_from"], step=self.step)
+            if needed < self.threshold * (1 - 1e-9):
+                notes.append(f"Searched at {self.speed / _KMH:.0f} km/h with a threshold of {self.threshold * 1e3:.3g} "
+                             f"mm; at {V / _KMH:.0f} km/h every dip of utilisation ≥ {o['report_from']:g} needs "
+                             f"{needed * 1e3:.3g} mm: screen again at this speed to be sure none is missed.")
+        return Screening(defects, self.sections, assessments, V, self.threshold, self.threshold_text, tuple(notes),
+                         o, self.unexplained, self.found, self.measured, self.step)
 
     def assessment(self, index) -> assessment.Assessment:
         """The full verdict of the defect in row ``index`` of :attr:`defects` (its label): every
@@ -234,15 +259,19 @@ class Screening:
         """The defects that are not acceptable, worst first."""
         return self.defects[~self.defects["acceptable"]]
 
-    def to_csv(self, path):
-        """Write :attr:`defects` as CSV with a row of units (:func:`railnb.export.write_csv`'s
-        layout: names, units, data). Returns the path."""
+    def csv_text(self) -> str:
+        """:attr:`defects` as CSV text with a row of units (:func:`railnb.export.write_csv`'s layout:
+        names, units, data), SI, the hotspot list's order."""
         table = self.defects[list(DEFECT_COLUMNS)]
         header = pd.DataFrame([list(DEFECT_COLUMNS.values())], columns=list(DEFECT_COLUMNS))
         body = table.astype({"identifiable": str, "acceptable": str, "exact": str})
+        return pd.concat([header, body.astype(object)], ignore_index=True).to_csv(index=False, lineterminator="\n")
+
+    def to_csv(self, path):
+        """Write :meth:`csv_text` to ``path`` (UTF-8; parent folders are created). Returns the path."""
         path = Path(path)
         path.parent.mkdir(parents=True, exist_ok=True)
-        pd.concat([header, body.astype(object)], ignore_index=True).to_csv(path, index=False)
+        path.write_text(self.csv_text(), encoding="utf-8")
         return path
 
 
@@ -307,14 +336,20 @@ def _by_bound(candidates, speed, case, vehicle, kwargs):
 
 
 def _sections(rec, signals):
+    """The searched level's standard deviation (population: ddof 0) per 200 m section and rail."""
     rows = []
+    key = np.floor(rec.chainage / SECTION_LENGTH).astype(np.int64)
     for rail, values in signals.items():
-        start = np.floor(rec.chainage / SECTION_LENGTH) * SECTION_LENGTH
-        frame = pd.DataFrame({"start": start, "level": values}).dropna()
-        for s, group in frame.groupby("start", sort=True):
-            if len(group) >= 2:
-                rows.append((float(s), float(s) + SECTION_LENGTH, rail, float(group["level"].std(ddof=0)),
-                             len(group)))
+        ok = np.isfinite(values)
+        k, v = key[ok], np.asarray(values, dtype=float)[ok]
+        first = k.min(initial=0)
+        count = np.bincount(k - first)
+        total = np.bincount(k - first, v)
+        mean = np.divide(total, count, out=np.zeros(count.size), where=count > 0)
+        square = np.bincount(k - first, (v - mean[k - first]) ** 2)
+        for j in np.flatnonzero(count >= 2):
+            s0 = float(first + j) * SECTION_LENGTH
+            rows.append((s0, s0 + SECTION_LENGTH, rail, float(np.sqrt(square[j] / count[j])), int(count[j])))
     sections = pd.DataFrame(rows, columns=["start", "end", "rail", "std", "samples"])
     sections.attrs.update(units={"start": "m", "end": "m", "rail": "", "std": "m", "samples": "-"},
                           status=_SECTION_STATUS)
@@ -446,7 +481,8 @@ def screen(rec, speed, case=presets.CASE_STUDY, vehicle=None, *, track_class=Non
     if humps:
         notes.append(f"{humps} humps (upward features) were found and left out: railnb judges dips.")
     sections = _sections(rec, searched_signal(rec))
-    return Screening(defects, sections, assessments, V, float(threshold), why, tuple(notes), options, unexplained)
+    return Screening(defects, sections, assessments, V, float(threshold), why, tuple(notes), options, unexplained, found,
+                     rec.measured, rec.step)
 
 
 def _candidates(found):
