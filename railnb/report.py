@@ -1,4 +1,4 @@
-"""A calculation note: one printable HTML page for the verdict on one defect.
+"""Calculation notes: one printable HTML page for the verdict on one defect, or on a screened line.
 
 :func:`calculation_note` turns an :class:`railnb.assessment.Assessment` (what
 :func:`railnb.assessment.assess` returns) into a self-contained HTML page: the inputs with
@@ -6,6 +6,9 @@ their sources, the equations used, every criterion's value, limit, margin and ve
 with the status and source of its limit, the notes, optionally the chart, and the
 versions of railnb, numpy and scipy that computed it. No script, no external file: it
 prints as it shows (A4, one column), and a browser saves it as PDF if one is needed.
+
+:func:`line_note` does the same for a screened line (:func:`railnb.recording.screen`): what was
+searched and why, the hotspot list, and the worst defects' verdicts in full.
 
 :func:`verdict_table_html` is the criteria table alone, in engineering units, the one the
 acceptability dashboard updates live. A secondary value is never shown without its label
@@ -26,7 +29,7 @@ import scipy
 from . import __version__, limits, units
 from .assessment import ALLOWABLE, Assessment
 
-__all__ = ["verdict_table_html", "calculation_note", "EQUATIONS"]
+__all__ = ["verdict_table_html", "calculation_note", "line_note", "EQUATIONS"]
 
 #: The equations a verdict uses, as (what, formula, where it comes from).
 EQUATIONS = (
@@ -307,6 +310,129 @@ NOR's maintenance limit", not "needs no maintenance".</p>
 {picture}
 <p class="small">Computed by railnb {esc(__version__)} with numpy {esc(np.__version__)} and scipy
 {esc(scipy.__version__)}. SI inside; shown in kN, mm, km/h. Symbols as in railnb's docs/glossary.md.</p>
+</body></html>
+"""
+    if path is not None:
+        path = Path(path)
+        path.parent.mkdir(parents=True, exist_ok=True)
+        path.write_text(page, encoding="utf-8")
+    return page
+
+
+def _hotspot_rows(defects, rows):
+    esc = html.escape
+    out = []
+    for rank, (_, d) in enumerate(defects.head(rows).iterrows(), start=1):
+        verdict = "pass" if d["acceptable"] else "fail"
+        out.append(
+            f"<tr><td class='num'>{rank}</td><td class='num'>{d['chainage'] / 1000:.3f}</td><td>{esc(str(d['rail']))}</td>"
+            f"<td class='num'>{d['wavelength_used']:.3g}</td><td class='num'>{units.m_to_mm(d['sagitta_used']):.3g}</td>"
+            f"<td class='num'>{units.m_to_mm(d['allowable_sagitta']):.3g}</td><td class='num'>{d['utilisation']:.3g}</td>"
+            f"<td class='{verdict}'>{verdict}</td><td class='num'>{units.ms_to_kmh(d['allowable_speed']):.0f}</td>"
+            f"<td class='small'>{esc(str(d['governed_by']))}</td>"
+            f"<td class='small'>{'assess' if d['exact'] else 'tables'}</td></tr>")
+    return "".join(out)
+
+
+def line_note(screening, top=5, path=None, *, figure=None, rows=30, title="Screening of a recorded line") -> str:
+    """One printable HTML page for a screened line: what was searched, the hotspot list, the worst verdicts.
+
+    Parameters
+    ----------
+    screening : railnb.recording.Screening
+        What :func:`railnb.recording.screen` (or :meth:`~railnb.recording.Screening.at`) returned.
+    top : int, optional
+        The worst defects whose full verdict follows (each criterion, its source and status), ≥ 0. [-]
+    path : str or path-like, optional
+        Also write the page there (UTF-8; parent folders are created). [-]
+    figure : matplotlib.figure.Figure, optional
+        A chart to embed, e.g. the screening dashboard's.
+    rows : int, optional
+        Rows of the hotspot list shown, ≥ 1. [-]
+    title : str, optional
+        The page's heading.
+
+    Returns
+    -------
+    str
+        The HTML page, self-contained.
+
+    Examples
+    --------
+    >>> from railnb.recording import screen, synthetic
+    >>> s = screen(synthetic(1500.0, dips=[(500.0, 8.0, 0.016, "left"), (1000.0, 15.0, 0.012, "both")], seed=3),
+    ...            120 / 3.6, track_class=4)
+    >>> page = line_note(s, top=1)
+    >>> "Hotspot list" in page, page.count("<h3>"), "49 CFR 213.63" in page
+    (True, 1, True)
+    """
+    from ._validation import check
+
+    top = int(check("top", top, "-", 0.0))
+    rows = int(check("rows", rows, "-", 1.0))
+    esc = html.escape
+    d = screening.defects
+    judged = d[np.isfinite(d["utilisation"])]
+    failing = judged[~judged["acceptable"]]
+    o = screening.options
+    case = o["case"]
+    case_name = ("the paper's case study (Section 5)" if not hasattr(case, "choices")
+                 else "; ".join(f"{kind} {name}" for kind, name in case.choices))
+    rules = (f"FRA class {o['track_class']} ({o['traffic']})" if o["track_class"] is not None else "FRA not checked")
+    curve = "straight track" if o["curve"] is None else (
+        f"a curve of cant deficiency {units.m_to_mm(o['curve']['cant_deficiency']):.0f} mm (outer wheel Q + Q_I, "
+        "inner wheel Q − Q_I)")
+    notes = "".join(f"<li>{esc(n)}</li>" for n in screening.notes)
+    s = screening.sections
+    sections = ""
+    if len(s):
+        parts = []
+        for rail, group in s.groupby("rail", sort=True):
+            worst = group.loc[group["std"].idxmax()]
+            parts.append(f"{esc(str(rail))}: median {units.m_to_mm(group['std'].median()):.3g} mm, largest "
+                         f"{units.m_to_mm(worst['std']):.3g} mm at {worst['start'] / 1000:.1f}–{worst['end'] / 1000:.1f} km")
+        sections = (f"<p>Standard deviation of the searched level per {s['end'].iloc[0] - s['start'].iloc[0]:.0f} m "
+                    f"section — {'; '.join(parts)} <span class='label'>({esc(s.attrs.get('status', ''))})</span>.</p>")
+    hotspots = _hotspot_rows(judged, rows)
+    verdicts = []
+    for rank, (label, row) in enumerate(judged.head(top).iterrows(), start=1):
+        a = screening.assessment(label)
+        verdicts.append(f"<h3>{rank}. {row['chainage'] / 1000:.3f} km, {esc(str(row['rail']))}: λ "
+                        f"{row['wavelength_used']:.3g} m, α {units.m_to_mm(row['sagitta_used']):.3g} mm — "
+                        f"{'acceptable' if a.acceptable else 'not acceptable'}</h3>"
+                        + (f"<p class='small'>{esc(str(row['note']))}</p>" if row["note"] else "")
+                        + f"<p>Allowable speed (searched up to the line speed): "
+                          f"<b>{units.ms_to_kmh(row['allowable_speed']):.0f} km/h</b>.</p>"
+                        + verdict_table_html(a))
+    picture = (f"<h2>Chart</h2><img alt='the screened line' src='data:image/png;base64,{_figure_png(figure)}'>"
+               if figure is not None else "")
+    now = _dt.datetime.now().astimezone().strftime("%Y-%m-%d %H:%M %Z")
+    page = f"""<!DOCTYPE html>
+<html lang="en"><head><meta charset="utf-8"><title>{esc(title)} — railnb calculation note</title>
+<style>{_CSS}</style></head><body>
+<h1>{esc(title)}</h1>
+<p class="small">Calculation note of railnb {esc(__version__)} — every isolated dip of a recording found, fitted in the
+recording's measured domain, loaded and judged. {esc(now)}.</p>
+<p><b>{len(judged)}</b> defects judged at the line speed <b>{units.ms_to_kmh(screening.speed):.0f} km/h</b>, of which
+<b class='{'fail' if len(failing) else 'pass'}'>{len(failing)} not acceptable</b>; {len(screening.unexplained)} marks of the
+searched signal no cosine dip explains were left out. Track and vehicle: {esc(case_name)}; {esc(rules)}; {esc(curve)};
+damping ratio ζ = {o['damping_ratio']:g}.</p>
+<p>Searched where the searched signal exceeds {units.m_to_mm(screening.threshold):.3g} mm: {esc(screening.threshold_text)}.</p>
+{sections}
+<h2>Hotspot list</h2>
+<p class="small">Worst first, by utilisation u = α/α_allow (the largest over the criteria on the sagitta axis; u > 1
+fails). "tables": read off railnb.ranking's tables (within 1 %, more than 2 % from every limit: the verdict cannot
+turn); "assess": railnb.assessment.assess (near a limit, failing, or where the beam model gives the verdict).</p>
+<table><tr><th>#</th><th>km</th><th>rail</th><th>λ [m]</th><th>α [mm]</th><th>allowable α [mm]</th><th>u</th>
+<th>verdict</th><th>allowable speed [km/h]</th><th>governed by</th><th>from</th></tr>{hotspots}</table>
+<p class="small">{min(rows, len(judged))} of {len(judged)} rows shown; the whole list downloads as CSV.</p>
+<h2>The worst {min(top, len(judged))} defects: every criterion</h2>
+{''.join(verdicts)}
+<h2>Notes</h2>
+<ul>{notes}</ul>
+{picture}
+<p class="small">Computed by railnb {esc(__version__)} with numpy {esc(np.__version__)} and scipy
+{esc(scipy.__version__)}. SI inside; shown in kN, mm, km/h.</p>
 </body></html>
 """
     if path is not None:

@@ -290,3 +290,20 @@ def test_two_dips_closer_than_the_join_are_two_defects(spectrum):
         assert row.chainage == pytest.approx(centre, abs=0.01 if clean else 1.0)
         assert row.wavelength == pytest.approx(wavelength, rel=5e-3 if clean else 0.3)
         assert row.sagitta == pytest.approx(sagitta, rel=5e-3 if clean else 0.3)
+
+
+def test_a_fitted_dip_is_shown_beside_its_data_in_the_measured_domain():
+    from railnb.recording import dip_view
+
+    # raw, with a slope under the dip: the fit's level and slope come off the data, not the dip
+    x = np.arange(4000) * 0.25
+    rec = Recording.from_arrays(x, left=dip(x, 500.0, 12.0, 0.008) + 1e-4 * (x - 500.0) + 0.003)
+    v = dip_view(rec, "left", 500.0, 12.0, 0.008)
+    assert v.residual < 1e-9 and v.fitted.max() == pytest.approx(0.008)
+    assert v.chainage[0] == pytest.approx(500.0 - 6.0 - 12.0, abs=0.25) and v.fitted_over.sum() < v.chainage.size
+    # in D1 the dip is shown through the band (with its side lobes), and no baseline is taken
+    d1 = synthetic(1000.0, spectrum=None, dips=[(500.0, 12.0, 0.008, "left")], measured="D1")
+    w = dip_view(d1, "left", 500.0, 12.0, 0.008)
+    assert w.fitted.min() < 0 < w.fitted.max() < 0.008 and w.residual < 1e-4 * 0.008
+    with pytest.raises(ValueError, match=r"centre \[m\]"):
+        dip_view(rec, "left", 2000.0, 12.0, 0.008)

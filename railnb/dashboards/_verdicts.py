@@ -17,7 +17,7 @@ from typing import NamedTuple
 
 from .. import assessment, presets
 
-__all__ = ["Verdict", "verdict"]
+__all__ = ["Verdict", "verdict", "defect_verdict"]
 
 
 class Verdict(NamedTuple):
@@ -39,3 +39,16 @@ def verdict(choices, wavelength, sagitta, speed, options):
         options["curve"] = dict(options["curve"])
     a = assessment.assess(wavelength, sagitta, speed, case, **options)
     return Verdict(dataclasses.replace(a, request={}), a.allowable_speed)
+
+
+def defect_verdict(case, vehicle, wavelength, sagitta, speed, options, speed_range):
+    """The verdict on one defect of a screening: ``case`` and ``vehicle`` as
+    :func:`railnb.assessment.assess` takes them (plain data a worker can receive: a case is a
+    dataclass), ``options`` its keywords as (name, value) pairs, and the allowable speed searched
+    over ``speed_range`` [m/s] (a screening's: up to the line speed)."""
+    options = dict(options)
+    if options.get("curve") is not None:
+        options["curve"] = dict(options["curve"])
+    a = assessment.assess(wavelength, sagitta, speed, case, vehicle, **options)
+    allowed = assessment.allowable_speed(wavelength, sagitta, case, vehicle, speed_range=speed_range, **options)
+    return Verdict(dataclasses.replace(a, request={}), allowed)

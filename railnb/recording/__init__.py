@@ -19,8 +19,8 @@ try:
 except ImportError:  # pragma: no cover - the recordings' extra is missing
     raise ImportError("railnb.recording needs pandas (the recordings' extra): pip install 'railnb[recordings]'") from None
 
-from .measuring import (CONSISTENT, DEFECT_UNITS, FLOOR, FOOTPRINT, GRID_RATIO, RESOLVED, Fit, find_defects,
-                        fit_dip, measure, measured_dip, searched_measurement, searched_signal, wavelength_bounds)
+from .measuring import (CONSISTENT, DEFECT_UNITS, FLOOR, FOOTPRINT, GRID_RATIO, RESOLVED, DipView, Fit, dip_view,
+                        find_defects, fit_dip, measure, measured_dip, searched_measurement, searched_signal, wavelength_bounds)
 from .records import LEVEL_UNITS, RAILS, STEP_TOLERANCE, Measurement, Recording, measurement, read_csv
 from .screening import REPORT_FROM, SECTION_LENGTH, Screening, default_threshold, screen, screen_files
 from .synthetic import CONTEXT, Dip, synthetic
@@ -40,6 +40,8 @@ __all__ = [
     "wavelength_bounds",
     "Fit",
     "fit_dip",
+    "dip_view",
+    "DipView",
     "find_defects",
     "DEFECT_UNITS",
     "CONSISTENT",

@@ -122,7 +122,7 @@ from .._validation import as_output, check
 from .records import Measurement, Recording, measurement
 
 __all__ = ["CONSISTENT", "FLOOR", "RESOLVED", "FOOTPRINT", "GRID_RATIO", "measure", "searched_signal", "searched_measurement",
-           "measured_dip", "wavelength_bounds", "Fit", "fit_dip", "find_defects", "DEFECT_UNITS"]
+           "measured_dip", "wavelength_bounds", "Fit", "fit_dip", "find_defects", "DEFECT_UNITS", "DipView", "dip_view"]
 
 #: A wavelength is consistent with the data while its fit's rms misfit is within this factor of the best. [-]
 CONSISTENT = 2.0
@@ -855,6 +855,82 @@ def fit_dip(rec: Recording, rail: str, near, *, within=10.0, wavelengths=None) -
                        (located.footprint[0] + offset, located.footprint[1] + offset), located.hump)
     peak = float(np.max(np.abs(searched[lo - offset:hi - offset + 1])))
     return _fit_located(m, level, segment, located, bank_m, rec.step, rec.chainage, peak, bounds)
+
+
+class DipView(NamedTuple):
+    """A fitted dip beside the data it was fitted to, in the measured domain (:func:`dip_view`)."""
+
+    #: Chainage of the samples shown. [m]
+    chainage: np.ndarray
+    #: The measured signal, less the fit's level and slope for a raw recording. [m]
+    measured: np.ndarray
+    #: The fitted dip as the recording system reports it (:func:`measured_dip`). [m]
+    fitted: np.ndarray
+    #: True on the samples the fit is made over (a raw recording: the dip and half a wavelength either side). [-]
+    fitted_over: np.ndarray
+    #: rms of measured − fitted over those samples. [m]
+    residual: float
+
+
+def dip_view(rec: Recording, rail: str, centre, wavelength, sagitta, *, margin=None) -> DipView:
+    r"""The measured signal around a fitted dip and the dip itself, in the recording's measured domain.
+
+    .. math:: y_i - (b_0 + b_1 x_i) \quad 	ext{beside} \quad lpha\, g(x_i - c; \lambda)
+
+    with (b₀, b₁) the least-squares level and slope of y − αg over the samples the fit is made
+    over (a raw recording's long waves, which the fit takes out the same way; none for a band or
+    a chord), extended over the view.
+
+    Parameters
+    ----------
+    rec : Recording
+        The recording. [-]
+    rail : {"left", "right"}
+        The rail. [-]
+    centre, wavelength, sagitta : float
+        The fitted dip (a row of :func:`find_defects`). [m]
+    margin : float, optional
+        Shown either side of the dip beyond half its wavelength (default: a wavelength, at least
+        10 m). [m]
+
+    Returns
+    -------
+    DipView
+
+    Examples
+    --------
+    >>> from railnb.recording import synthetic
+    >>> rec = synthetic(400.0, spectrum=None, dips=[(200.0, 10.0, 0.010, "left")])
+    >>> v = dip_view(rec, "left", 200.0, 10.0, 0.010)
+    >>> round(float(v.fitted.max()) * 1e3, 3), round(v.residual * 1e6, 3)
+    (10.0, 0.0)
+    """
+    if not isinstance(rec, Recording):
+        raise ValueError(f"rec must be a railnb.recording.Recording; got {type(rec).__name__}")
+    level = rec.level(rail)
+    c = float(check("centre", centre, "m", float(rec.chainage[0]), float(rec.chainage[-1])))
+    lam = float(check("wavelength", wavelength, "m", 0.0, 500.0, low_open=True))
+    alpha = float(check("sagitta", sagitta, "m", 0.0))
+    margin = max(lam, 10.0) if margin is None else float(check("margin", margin, "m", 0.0))
+    i = min(int(np.searchsorted(rec.chainage, c)), len(rec) - 1)
+    _, (a, z) = _segment_of(rec, i)
+    shown = (rec.chainage >= c - 0.5 * lam - margin) & (rec.chainage <= c + 0.5 * lam + margin)
+    shown[:a] = False
+    shown[z:] = False
+    x = rec.chainage[shown]
+    y = level[shown]
+    g = measured_dip(x - c, lam, alpha, rec.measured)
+    if rec.measured.kind == "raw":
+        over = np.abs(x - c) <= max(lam, 4.0 * rec.step)
+    else:
+        big = np.abs(g) >= FOOTPRINT * max(float(np.abs(g).max(initial=0.0)), 1e-300)
+        over = big if big.any() else np.ones(x.size, dtype=bool)
+    if rec.measured.kind == "raw" and over.sum() > BASELINE + 1:
+        B = np.vander(x - c, BASELINE + 1, increasing=True)
+        coef, *_ = np.linalg.lstsq(B[over], (y - g)[over], rcond=None)
+        y = y - B @ coef
+    misfit = (y - g)[over]
+    return DipView(x, y, g, over, float(np.sqrt(np.mean(misfit ** 2))) if misfit.size else 0.0)
 
 
 #: The most dips fitted in one group of marks (each fitted dip is taken out of the signal before the next). [-]
