@@ -1,6 +1,6 @@
 """Write the synthetic recordings the notebooks read (seeded: the same files every time).
 
-    python -m scripts.recordings          # notebooks/data/line_20km.csv (notebook 11)
+    python -m scripts.recordings          # notebooks/data/line_20km.csv and its dips (notebook 11)
 
 The 20 km line is a raw recording of both rails at 0.5 m (FRA 213.333 asks at most 2 ft), a
 random background of the German "low disturbance" spectrum (railnb.irregularity) and 24
@@ -22,6 +22,8 @@ from railnb.recording import synthetic
 
 ROOT = Path(__file__).resolve().parents[1]
 LINE_FILE = ROOT / "notebooks" / "data" / "line_20km.csv"
+#: The dips planted in it, one row each: the answer key a screening is checked against.
+LINE_DIPS_FILE = ROOT / "notebooks" / "data" / "line_20km_dips.csv"
 LINE_LENGTH, LINE_STEP, LINE_SEED = 20_000.0, 0.5, 25
 LINE_SPECTRUM = "German low disturbance"
 
@@ -66,11 +68,25 @@ def write_line(path=LINE_FILE):
     return path
 
 
+def write_line_dips(path=LINE_DIPS_FILE):
+    """Write :data:`LINE_DIPS` as CSV with a row of units (railnb.export's layout). Returns the path."""
+    from railnb import export
+
+    centre, wavelength, sagitta, rails = zip(*LINE_DIPS)
+    path = export.write_csv(path, {"chainage": ("m", centre), "wavelength": ("m", wavelength),
+                                   "sagitta": ("m", sagitta)})
+    lines = path.read_text(encoding="utf-8").splitlines()  # the rail, a word: a column of its own
+    lines = [f"{lines[0]},rail", f"{lines[1]},", *(f"{row},{r}" for row, r in zip(lines[2:], rails))]
+    path.write_text("\n".join(lines) + "\n", encoding="utf-8")
+    return path
+
+
 def main(argv=None):
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     parser.parse_args(argv)
     path = write_line()
     print(f"{path.relative_to(ROOT)}: {path.stat().st_size / 1e6:.2f} MB, {len(LINE_DIPS)} dips")
+    print(f"{write_line_dips().relative_to(ROOT)}: the dips planted")
 
 
 if __name__ == "__main__":

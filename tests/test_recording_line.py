@@ -92,3 +92,13 @@ def test_marks_no_cosine_dip_explains_are_listed_apart(screened):
     planted = np.array([c for c, *_ in recordings.LINE_DIPS])
     assert all(np.min(np.abs(planted - c)) > 2.0 for c in apart["chainage"])
     assert not set(np.round(apart["chainage"], 3)) & set(np.round(screened.defects["chainage"], 3))
+
+
+def test_the_answer_key_is_the_dips_the_script_planted(tmp_path):
+    shipped = recordings.LINE_DIPS_FILE.read_text(encoding="utf-8")
+    assert recordings.write_line_dips(tmp_path / "dips.csv").read_text(encoding="utf-8") == shipped
+    import pandas as pd
+
+    key = pd.read_csv(recordings.LINE_DIPS_FILE, skiprows=[1])
+    assert list(key.columns) == ["chainage", "wavelength", "sagitta", "rail"] and len(key) == len(recordings.LINE_DIPS)
+    assert key.iloc[6].tolist() == [5520.0, 25.0, 0.022, "both"]
