@@ -250,3 +250,25 @@ class Ranking:
         lift_ok = alpha[:, None] * self.scale * fall <= (1.0 - BAND) * self.wheel.inner
         paper = n >= assessment.PAPER_MODEL_FROM_N
         return np.all(force_ok & lift_ok & paper, axis=1)
+
+    def allowable_speeds(self, sagittas, speed, low, resolution=1.0 * assessment._KMH):
+        """Each dip's allowable speed read off the tables: the highest speed of a grid from ``low`` up to
+        ``speed`` [m/s] (every ``resolution``) at and below which every verdict of :meth:`judge` passes;
+        0 where the lowest fails. [m/s]
+
+        Provisional where :meth:`judge` is (below n = 2 the paper's increment raised by the map's lowest
+        ratio); :func:`railnb.assessment.allowable_speed` is the answer there.
+        """
+        alpha = np.broadcast_to(np.asarray(check("sagittas", sagittas, "m", 0.0), dtype=float), self.wavelengths.shape)
+        hi = float(check("speed", speed, "m/s", 0.0, low_open=True))
+        lo = float(check("low", low, "m/s", 0.0, hi, low_open=True))
+        speeds = np.append(np.arange(lo, hi, float(check("resolution", resolution, "m/s", 0.0, low_open=True))), hi)
+        allowed = np.zeros(alpha.shape)
+        still = np.ones(alpha.shape, dtype=bool)
+        for V in speeds:
+            ok = self.judge(alpha, V).acceptable
+            still &= ok
+            allowed[still] = V
+            if not still.any():
+                break
+        return allowed

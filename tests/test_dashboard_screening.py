@@ -164,7 +164,7 @@ def test_bad_input_is_refused_with_what_was_received(line):
         dash.ScreeningDashboard(rec, rec)
     with pytest.raises(ValueError, match="recording must be"):
         dash.ScreeningDashboard(s, s)
-    empty = screen(rec, 160 * KMH, threshold=1.0)
+    empty = screen(rec, 160 * KMH, threshold=1.0, short_waves=False)
     with pytest.raises(ValueError, match="no defect was judged"):
         dash.ScreeningDashboard(empty, rec)
 

@@ -28,8 +28,9 @@ def test_every_dip_planted_is_found_judged_and_ranked(screened):
     table = screened.defects
     assert list(table.columns[:len(DEFECT_COLUMNS)]) != [] and set(DEFECT_COLUMNS) <= set(table.columns)
     for chainage, wavelength, sagitta, rail in DIPS:
-        near = table[(table["chainage"] - chainage).abs() < 0.25 * wavelength]
-        assert len(near) == 1, (chainage, near)
+        on_rail = table["rail"].isin([rail, "both"]) if rail != "both" else table["rail"] == "both"
+        near = table[((table["chainage"] - chainage).abs() < 0.25 * wavelength) & on_rail]
+        assert len(near) == 1, (chainage, near)  # (the other rail may have a short dip of its own there)
         row = near.iloc[0]
         assert row["rail"] == rail
         assert row["wavelength"] == pytest.approx(wavelength, rel=0.25)
@@ -204,3 +205,30 @@ def test_the_same_defects_judge_again_at_another_speed(screened):
     assert any(n.endswith("250 km/h.") for n in faster.notes) and not any(n.endswith(f"{V / KMH:.0f} km/h.")
                                                                           for n in faster.notes)
     assert screened.csv_text().splitlines()[1].startswith("m,,m,m")
+
+
+def test_dips_shorter_than_the_band_are_searched_in_a_short_chord():
+    """D1 barely shows a dip under 3 m: the short-wave search finds it, and a long dip's flanks in the short chord
+    are not taken for dips of their own."""
+    dips = [(300.0, 2.2, 0.004, "right"), (700.0, 12.0, 0.02, "both")]
+    rec = synthetic(1000.0, 0.5, spectrum=None, dips=dips)
+    s = screen(rec, 160 * KMH, track_class=6)
+    table = s.defects.sort_values("chainage")
+    assert table["chainage"].round(0).tolist() == [300.0, 700.0]
+    short = table.iloc[0]
+    assert short["rail"] == "right" and short["wavelength"] == pytest.approx(2.2, rel=0.02)
+    assert "short-wave search" in short["note"] and s.short_threshold is not None
+    assert limits.d1_mean_to_peak(2.2, 0.004) < s.threshold  # D1 alone would have missed it
+    d1_only = screen(rec, 160 * KMH, track_class=6, short_waves=False)
+    assert d1_only.defects["chainage"].round(0).tolist() == [700.0] and d1_only.short_threshold is None
+    # the background's short waves set a floor under the short search's threshold, and the notes say what may hide
+    noisy = screen(synthetic(2000.0, 0.25, seed=3), 120 * KMH)
+    assert "may hide there" in noisy.short_threshold_text and noisy.short_threshold > 1e-3
+
+
+def test_where_the_paper_model_does_not_hold_a_verdict_is_provisional_unless_asked():
+    rec = synthetic(600.0, 0.25, spectrum=None, dips=[(300.0, 1.5, 0.0015, "both")])
+    s = screen(rec, 160 * KMH)
+    row = s.defects.iloc[0]
+    assert row["model"] == "beam (provisional)" and not row["exact"] and "provisional" in row["note"]
+    assert any("beam_verdicts=True" in n for n in s.notes)

@@ -257,14 +257,29 @@ def measure(values, step, measured, segments=None):
     return out
 
 
-def searched_signal(rec: Recording) -> dict:
+def _searched_of(rec, searched):
+    """The Measurement searched in ``rec``: the default (:func:`searched_measurement`), or ``searched``
+    — an operator on a raw recording's level (a short chord for the short waves D1 hides)."""
+    if searched is None:
+        return searched_measurement(rec.measured)
+    s = measurement(searched)
+    if rec.measured.kind != "raw" and s != rec.measured:
+        raise ValueError(f"searched: a {rec.measured.label} recording can be searched only in what it measured; "
+                         f"another operator ({s.label}) needs the raw level; got searched={searched!r}")
+    return s
+
+
+def searched_signal(rec: Recording, searched=None) -> dict:
     r"""The signal :func:`find_defects` searches, per rail: the D1 band-passed level of a raw recording
-    (railnb's reading, ``_bandpass.Reading()``), the measured channel itself otherwise. [m]
+    (railnb's reading, ``_bandpass.Reading()``), the measured channel itself otherwise — or, for a
+    raw recording, the operator ``searched``. [m]
 
     Parameters
     ----------
     rec : Recording
         The recording. [-]
+    searched : str, tuple or Measurement, optional
+        Another operator on a raw recording's level, e.g. ``("chord", 3.0)`` (the short waves). [-]
 
     Returns
     -------
@@ -280,10 +295,10 @@ def searched_signal(rec: Recording) -> dict:
     """
     if not isinstance(rec, Recording):
         raise ValueError(f"rec must be a railnb.recording.Recording; got {type(rec).__name__}")
-    if rec.measured.kind != "raw":
+    s = _searched_of(rec, searched)
+    if s == rec.measured:
         return {rail: rec.level(rail) for rail in rec.rails}
-    d1 = measurement("D1")
-    return {rail: measure(rec.level(rail), rec.step, d1, rec.segments) for rail in rec.rails}
+    return {rail: measure(rec.level(rail), rec.step, s, rec.segments) for rail in rec.rails}
 
 
 def searched_measurement(measured) -> Measurement:
@@ -778,7 +793,7 @@ def _fit_located(m, level, segment, located, bank, step, chainage, peak, bounds)
                (low, high), consistent, float(peak), "; ".join(notes))
 
 
-def _prepare(rec, wavelengths):
+def _prepare(rec, wavelengths, searched=None):
     m = rec.measured
     if wavelengths is None:
         low, high = wavelength_bounds(m, rec.step)
@@ -791,9 +806,11 @@ def _prepare(rec, wavelengths):
                           hint="A dip needs more than two samples per wavelength."))
         high = float(check("wavelengths[1]", high, "m", low * GRID_RATIO ** 2,
                            500.0 if m.kind == "band" else None, hint="It must exceed wavelengths[0]."))
-    s = _searched_measurement(m)
+    s = _searched_of(rec, searched)
     bank_m = _bank(m, rec.step, low, high)
-    bank_s = bank_m if s == m else _bank(s, rec.step, *wavelength_bounds(s, rec.step))
+    # another operator searches the wavelengths fitted only: it is asked for a part of the range
+    bank_s = bank_m if s == m else _bank(s, rec.step, *((low, high) if searched is not None else
+                                                        wavelength_bounds(s, rec.step)))
     return m, s, bank_m, bank_s, (low, high)
 
 
@@ -1004,7 +1021,7 @@ def _groups(signal, segments, threshold, join_samples):
     return first, last
 
 
-def find_defects(rec: Recording, threshold, *, wavelengths=None, rails=None, both_within=0.25):
+def find_defects(rec: Recording, threshold, *, wavelengths=None, rails=None, both_within=0.25, searched=None):
     r"""The isolated dips of a recording: found in the searched signal, fitted in the measured domain.
 
     .. math:: |b(x)| \ge b_{thr} \ \Rightarrow\ \text{a defect's lobe}, \qquad
@@ -1030,6 +1047,10 @@ def find_defects(rec: Recording, threshold, *, wavelengths=None, rails=None, bot
     both_within : float, optional
         Dips on the two rails are one defect (``rail="both"``) when their centres are within
         this fraction of the shorter wavelength, in [0, 1] (default 0.25). [-]
+    searched : str, tuple or Measurement, optional
+        Search a raw recording in another operator of its level (:func:`searched_signal`),
+        e.g. ``("chord", 3.0)`` for the dips shorter than D1's band, with ``wavelengths`` the
+        range it is to find; the fit stays in the measured domain. [-]
 
     Returns
     -------
@@ -1066,8 +1087,8 @@ def find_defects(rec: Recording, threshold, *, wavelengths=None, rails=None, bot
     rails = rec.rails if rails is None else tuple(rails)
     for rail in rails:
         rec.level(rail)
-    m, s, bank_m, bank_s, bounds = _prepare(rec, wavelengths)
-    searched = searched_signal(rec)
+    m, s, bank_m, bank_s, bounds = _prepare(rec, wavelengths, searched)
+    searched = searched_signal(rec, searched)
     step = rec.step
     join = int(np.ceil(_join(s) / step))
     margin = _shift_range(s, step)

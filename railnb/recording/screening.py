@@ -8,8 +8,10 @@ channel otherwise), fits each with a cosine dip in the measured domain, and judg
 inner wheel's lift-off of a curve, the model that holds at the dip's n, EN 14363's force read
 the stricter way, EN 13848-5 D1 by the strictest reading of its filter, FRA's class (a dip in one
 rail is a crosslevel error too) — and with :func:`railnb.assessment.allowable_speed` up to the
-line speed: the speed restriction the dip calls for. The defects come ranked by utilisation,
-largest first: the hotspot list.
+line speed: the speed restriction the dip calls for. Where :class:`railnb.ranking.Ranking`'s
+tables decide a verdict for sure (the paper's model, more than 2 % from every limit, passing at
+every speed below) it is read off them (``exact`` False); elsewhere assess computes it. The
+defects come ranked by utilisation, largest first: the hotspot list.
 
 .. math:: u = \frac{\alpha}{\min_c \alpha_{allow,c}(\lambda, V)}
 
@@ -25,6 +27,24 @@ so that every dip whose utilisation is at least ``report_from`` is found, whatev
 wavelength there. The forces in that bound are the paper's model's, raised where its force may
 be low (by the low-pass overshoot, and below n = 2 by the map's lowest ratio): never a silent
 constant, and the screening says what it took (:attr:`Screening.threshold_text`).
+
+Short dips
+----------
+D1 barely shows a dip shorter than its band's short edge (a 2.2 m, 4 mm dip reads 2.3 mm), while
+such a dip (a joint's, a weld's) loads the wheel hardest. A raw recording is therefore searched a
+second time, in the mid-ordinate of a :data:`SHORT_CHORD` chord of its level, for the wavelengths
+from the shortest its step resolves (four samples a wavelength) up to D1's short edge, from its own
+threshold — the same promise, and at least :data:`SHORT_NOISE_SIGMAS` robust standard deviations of
+the background's short waves, below which no dip can be told from them (the threshold's text then
+says what utilisation may hide there). A short dip on the extent of a longer one found in D1 is that
+one's curvature. A D1 or D2 recording holds no short dips to search: the notes say so.
+
+Where the paper's model does not hold
+-------------------------------------
+Below n = 2 the verdict is the beam model's (:func:`railnb.assessment.assess`): seconds a dip. A
+screening reads those verdicts off the tables with the paper's dynamic increment raised by the
+shipped map's lowest ratio (``model`` "beam (provisional)"), and :meth:`Screening.assessment` runs
+the beam model for the rows asked — or every row with ``beam_verdicts=True``.
 
 When λ cannot be told
 ---------------------
@@ -55,9 +75,9 @@ from scipy import constants
 from .. import assessment, limits, presets, ranking, track
 from .._validation import check
 from .measuring import find_defects, searched_measurement, searched_signal, wavelength_bounds
-from .records import Recording, read_csv
+from .records import Recording, measurement, read_csv
 
-__all__ = ["SECTION_LENGTH", "REPORT_FROM", "DEFECT_COLUMNS", "Screening", "default_threshold", "screen",
+__all__ = ["SECTION_LENGTH", "REPORT_FROM", "SHORT_CHORD", "DEFECT_COLUMNS", "Screening", "default_threshold", "screen",
            "screen_files"]
 
 _KMH = constants.kmh
@@ -85,7 +105,7 @@ def _gain(m, wavelength):
 
 
 def default_threshold(measured, speed, case=presets.CASE_STUDY, vehicle=None, *, track_class=None, curve=None,
-                      damping_ratio=0.0, report_from=REPORT_FROM, wavelengths=None, step=0.25):
+                      damping_ratio=0.0, report_from=REPORT_FROM, wavelengths=None, step=0.25, searched=None):
     r"""The searched signal's magnitude from which every dip of utilisation ≥ ``report_from`` is found. [m]
 
     .. math:: b_{thr} = u_{rep}\, \min_{\lambda}\ \alpha^*(\lambda)\, G(\lambda)
@@ -115,6 +135,9 @@ def default_threshold(measured, speed, case=presets.CASE_STUDY, vehicle=None, *,
         The range (default: the band's, or up to twice the chord). [m]
     step : float, optional
         The recording's step (for the default range). [m]
+    searched : str, tuple or Measurement, optional
+        Another operator a raw recording is searched in (:func:`railnb.recording.searched_signal`),
+        e.g. the short chord of the short-wave search, with ``wavelengths`` its range. [-]
 
     Returns
     -------
@@ -131,7 +154,7 @@ def default_threshold(measured, speed, case=presets.CASE_STUDY, vehicle=None, *,
     """
     V = float(check("speed", speed, "m/s", 0.0, 300.0 * _KMH * (1 + 1e-12), low_open=True))
     u = float(check("report_from", report_from, "-", 0.0, 1.0, low_open=True))
-    m = searched_measurement(measured)
+    m = searched_measurement(measured) if searched is None else measurement(searched)
     if wavelengths is None:  # where the searched signal shows a dip: the band, or up to twice the chord
         lo, hi = wavelength_bounds(measured, step)
         lo, hi = (max(lo, m.band[0]), min(hi, m.band[1])) if m.kind == "band" else (lo, min(hi, 2.0 * m.chord))
@@ -192,6 +215,9 @@ class Screening:
         verdict: what :meth:`at` judges again at another speed.
     measured, step
         What the recording measured and its step (for the threshold another speed needs).
+    short_threshold, short_threshold_text
+        The threshold of the short-wave search of a raw recording (the :data:`SHORT_CHORD` chord's
+        mid-ordinate) and what it is; None where there was none.
     """
 
     defects: pd.DataFrame
@@ -206,6 +232,8 @@ class Screening:
     found: pd.DataFrame = field(default_factory=pd.DataFrame, repr=False)
     measured: object = field(default=None, repr=False)
     step: float = field(default=0.25, repr=False)
+    short_threshold: object = None
+    short_threshold_text: str = ""
 
     def at(self, speed) -> "Screening":
         """The same defects judged at another line speed ``speed`` [m/s]: no search and no fit
@@ -221,16 +249,14 @@ class Screening:
         defects, assessments = _judge(self.found, V, o)
         notes = [n for n in self.notes if not n.startswith("Allowable speeds are searched up to")]
         notes.append(f"Allowable speeds are searched up to the line speed, {V / _KMH:.0f} km/h.")
-        if self.measured is not None:
-            needed, _ = default_threshold(self.measured, V, o["case"], o["vehicle"], track_class=o["track_class"],
-                                          curve=o["curve"], damping_ratio=o["damping_ratio"],
-                                          report_from=o["report_from"], step=self.step)
-            if needed < self.threshold * (1 - 1e-9):
-                notes.append(f"Searched at {self.speed / _KMH:.0f} km/h with a threshold of {self.threshold * 1e3:.3g} "
-                             f"mm; at {V / _KMH:.0f} km/h every dip of utilisation ≥ {o['report_from']:g} needs "
+        for searched, had, needed in self.thresholds_at(V):
+            if needed < had * (1 - 1e-9):
+                notes.append(f"Searched in {searched} at {self.speed / _KMH:.0f} km/h from {had * 1e3:.3g} mm; at "
+                             f"{V / _KMH:.0f} km/h every dip of utilisation ≥ {o['report_from']:g} there needs "
                              f"{needed * 1e3:.3g} mm: screen again at this speed to be sure none is missed.")
         return Screening(defects, self.sections, assessments, V, self.threshold, self.threshold_text, tuple(notes),
-                         o, self.unexplained, self.found, self.measured, self.step)
+                         o, self.unexplained, self.found, self.measured, self.step, self.short_threshold,
+                         self.short_threshold_text)
 
     def assessment(self, index) -> assessment.Assessment:
         """The full verdict of the defect in row ``index`` of :attr:`defects` (its label): every
@@ -258,6 +284,24 @@ class Screening:
     def failing(self) -> pd.DataFrame:
         """The defects that are not acceptable, worst first."""
         return self.defects[~self.defects["acceptable"]]
+
+    def thresholds_at(self, speed):
+        """[(what was searched, its threshold, the one ``speed`` [m/s] would take)] for each search
+        (D1, and the short chord's for a raw recording): where the last is lower, a dip of utilisation
+        ``report_from`` at that speed may have gone unseen. Empty if the recording is unknown."""
+        if self.measured is None:
+            return []
+        o = self.options
+        kwargs = dict(track_class=o["track_class"], curve=o["curve"], damping_ratio=o["damping_ratio"],
+                      report_from=o["report_from"], step=self.step)
+        out = [(searched_measurement(self.measured).name, self.threshold,
+                default_threshold(self.measured, speed, o["case"], o["vehicle"], **kwargs)[0])]
+        if self.short_threshold is not None:
+            low = wavelength_bounds(self.measured, self.step)[0]
+            out.append((f"the {SHORT_CHORD:g} m chord", self.short_threshold,
+                        default_threshold(self.measured, speed, o["case"], o["vehicle"], wavelengths=(low, SHORT_CHORD),
+                                          searched=("chord", SHORT_CHORD), **kwargs)[0]))
+        return out
 
     def csv_text(self) -> str:
         """:attr:`defects` as CSV text with a row of units (:func:`railnb.export.write_csv`'s layout:
@@ -356,17 +400,17 @@ def _sections(rec, signals):
     return sections
 
 
-def _find(rec, threshold, chunk_length, overlap):
+def _find(rec, threshold, chunk_length, overlap, **search):
     """find_defects over the whole recording or chunk by chunk (the same defects)."""
     if chunk_length is None or chunk_length >= rec.length:
-        return find_defects(rec, threshold)
+        return find_defects(rec, threshold, **search)
     parts = []
     first, last = float(rec.chainage[0]), float(rec.chainage[-1])
     start = first
     while start <= last:
         end = start + chunk_length
         piece = rec.between(max(first, start - overlap), min(last, end + overlap))
-        found = find_defects(piece, threshold)
+        found = find_defects(piece, threshold, **search)
         parts.append(found[(found["chainage"] >= start) & (found["chainage"] < end)])
         start = end
     table = pd.concat(parts, ignore_index=True)
@@ -374,9 +418,50 @@ def _find(rec, threshold, chunk_length, overlap):
     return table.sort_values("chainage", ignore_index=True)
 
 
+#: The chord whose mid-ordinate searches a raw recording for the dips shorter than D1's band: it sees
+#: every dip up to its own length at its full depth, and the long waves hardly. [m]
+SHORT_CHORD = 3.0
+#: The short-wave search's threshold is at least this many robust standard deviations (1.4826 × the
+#: median absolute deviation) of the short chord's signal: below it a dip cannot be told from the
+#: background's short waves, and the notes say which utilisation may hide there. [-]
+SHORT_NOISE_SIGMAS = 4.0
+
+
+def _short_search(rec):
+    """(searched operator, wavelengths) of the short-wave search of a raw recording, or None: dips from
+    the shortest the step resolves up to D1's short edge (:data:`SHORT_CHORD`), fitted up to twice it."""
+    if rec.measured.kind != "raw":
+        return None
+    low = wavelength_bounds(rec.measured, rec.step)[0]
+    if low >= limits.BANDS["D1"][0]:
+        return None
+    return measurement(("chord", SHORT_CHORD)), (low, 2.0 * SHORT_CHORD)
+
+
+def _outside_long(short, long):
+    """The rows of ``short`` (the short-wave search's) that are short dips of their own: a fitted λ up to
+    the D1 band's short edge, and not on the extent of a dip the D1 search found on that rail (a long dip's
+    curvature shows in a short chord too)."""
+    if short.empty:
+        return short
+    keep = short["wavelength"].to_numpy() <= limits.BANDS["D1"][0] * (1 + 1e-9)
+    for i, (c, rail) in enumerate(zip(short["chainage"], short["rail"])):
+        if not keep[i] or long.empty:
+            continue
+        same = long[(long["rail"] == rail) | (long["rail"] == "both") | (rail == "both")]
+        keep[i] = not bool(np.any(np.abs(same["chainage"] - c) <= 0.5 * same["wavelength"] + 0.25 * SHORT_CHORD))
+    return short[keep]
+
+
 def screen(rec, speed, case=presets.CASE_STUDY, vehicle=None, *, track_class=None, traffic="passenger", curve=None,
-           damping_ratio=0.0, chunk_length=None, threshold=None, report_from=REPORT_FROM) -> Screening:
+           damping_ratio=0.0, chunk_length=None, threshold=None, report_from=REPORT_FROM, short_waves=True,
+           short_threshold=None, beam_verdicts=False) -> Screening:
     r"""Every isolated dip of a recording found, fitted, loaded, judged at the line speed and ranked.
+
+    A raw recording is searched twice: in D1 (3–25 m), and — for the dips shorter than D1's band,
+    which it barely shows (a joint's, a weld's) — in the mid-ordinate of a :data:`SHORT_CHORD` chord
+    of the same level, each with its own threshold; a short dip on the extent of a longer one found
+    in D1 is that one's curvature, not a dip of its own.
 
     Parameters
     ----------
@@ -406,12 +491,23 @@ def screen(rec, speed, case=presets.CASE_STUDY, vehicle=None, *, track_class=Non
         :func:`default_threshold`. [m]
     report_from : float, optional
         The default threshold's utilisation, in (0, 1]. [-]
+    short_waves : bool, optional
+        Search a raw recording for the dips shorter than D1's band too (default True). [-]
+    short_threshold : float, optional
+        The short chord's mid-ordinate that marks a defect [m]; default :func:`default_threshold`
+        over the wavelengths from the shortest the step resolves to D1's short edge, and at least
+        :data:`SHORT_NOISE_SIGMAS` robust standard deviations of the background's short waves. [m]
+    beam_verdicts : bool, optional
+        Run the beam model for every dip where the paper's model does not hold (n < 2: seconds
+        each). Default False: their verdict is read off the tables with the paper's dynamic
+        increment raised by the shipped map's lowest ratio, ``model`` "beam (provisional)", and
+        :meth:`Screening.assessment` runs the beam model for the rows asked. [-]
 
     Returns
     -------
     Screening
-        ``defects`` ranked by utilisation, ``sections``, ``assessments``, the threshold and what
-        it is, notes.
+        ``defects`` ranked by utilisation, ``sections``, ``assessments``, the thresholds and what
+        they are, notes.
 
     Notes
     -----
@@ -454,14 +550,43 @@ def screen(rec, speed, case=presets.CASE_STUDY, vehicle=None, *, track_class=Non
     if chunk_length is not None:
         chunk_length = float(check("chunk_length", chunk_length, "m", 2.0 * overlap, low_open=True,
                                    hint=f"A chunk needs at least twice its overlap ({overlap:.4g} m) to be worth it."))
-    found = _find(rec, threshold, chunk_length, overlap)
-    # a mark whose fitted dip does not reach half the threshold in the searched signal is no dip
-    # of that shape (a hump's flank, a wave of the background): kept apart, counted, not judged
-    explained = np.asarray(found["sagitta"] * _gain(m, np.clip(found["wavelength"], 1e-3, 500.0))) >= 0.5 * threshold
-    unexplained = found[~explained].copy()
-    found = found[explained]
+    found, unexplained = _explained(_find(rec, threshold, chunk_length, overlap), m, threshold)
+    humps = found.attrs.get("humps_left_out", 0)
+    short = _short_search(rec) if short_waves else None
+    short_text = ""
+    if short is not None:
+        chord, span = short
+        if short_threshold is None:
+            short_threshold, short_text = default_threshold(
+                rec.measured, V, case, vehicle, track_class=track_class, curve=curve, damping_ratio=damping_ratio,
+                report_from=report_from, wavelengths=(span[0], SHORT_CHORD), step=rec.step, searched=chord)
+            floor = SHORT_NOISE_SIGMAS * max(_robust_std(v) for v in searched_signal(rec, chord).values())
+            if floor > short_threshold:
+                hidden = report_from * floor / short_threshold
+                short_text += (f"; raised to {floor * 1e3:.3g} mm, {SHORT_NOISE_SIGMAS:g} robust standard deviations of "
+                               f"the background's short waves, which a dip under it cannot be told from: a dip "
+                               f"shorter than {SHORT_CHORD:g} m of utilisation up to {hidden:.2g} may hide there")
+                short_threshold = floor
+        else:
+            short_threshold = float(check("short_threshold", short_threshold, "m", 0.0, low_open=True))
+            short_text = f"given: {short_threshold * 1e3:.3g} mm of the {SHORT_CHORD:g} m chord's mid-ordinate"
+        more, apart = _explained(_find(rec, short_threshold, chunk_length, overlap, searched=chord, wavelengths=span),
+                                 chord, short_threshold)
+        humps += more.attrs.get("humps_left_out", 0)
+        more = _outside_long(more, found).copy()
+        more["note"] = [("; " if n else "").join([n, f"found by the short-wave search ({SHORT_CHORD:g} m chord)"])
+                        for n in more["note"]]
+        attrs = found.attrs
+        found = pd.concat([found, more], ignore_index=True).sort_values("chainage", kind="stable", ignore_index=True)
+        found.attrs = attrs
+        unexplained = pd.concat([unexplained, apart], ignore_index=True)
+    else:
+        short_threshold = None
+    # words as objects, whatever pandas infers (its string dtype for some frames, object for an empty one)
+    found = found.astype({c: object for c in ("rail", "fitted_on", "note") if c in found.columns})
     options = dict(case=case, vehicle=vehicle, track_class=track_class, traffic=traffic, curve=curve,
-                   damping_ratio=float(damping_ratio), report_from=report_from)
+                   damping_ratio=float(damping_ratio), report_from=report_from, short_waves=bool(short_waves),
+                   beam_verdicts=bool(beam_verdicts))
     defects, assessments = _judge(found, V, options)
     notes = [
         "The recording car measures loaded track; the limits apply to the track as measured, and the models are of "
@@ -477,12 +602,44 @@ def screen(rec, speed, case=presets.CASE_STUDY, vehicle=None, *, track_class=Non
         notes.append(f"{len(unexplained)} marks of the searched signal are not explained by a cosine dip (the fitted "
                      "dip's own signal stays under half the threshold): listed apart (Screening.unexplained), not "
                      "judged.")
-    humps = found.attrs.get("humps_left_out", 0)
     if humps:
         notes.append(f"{humps} humps (upward features) were found and left out: railnb judges dips.")
+    provisional = int((defects["model"] == "beam (provisional)").sum()) if len(defects) else 0
+    if provisional:
+        notes.append(f"{provisional} defects lie where the paper's model does not hold (n < "
+                     f"{assessment.PAPER_MODEL_FROM_N:g}): their verdict is provisional, the paper's increment raised by "
+                     "the shipped map's lowest ratio; Screening.assessment(i) runs the beam model for one, "
+                     "screen(..., beam_verdicts=True) for all.")
+    low = wavelength_bounds(rec.measured, rec.step)[0]
+    notes.append(f"At this recording's step ({rec.step:g} m) the fit resolves dips from {low:.3g} m on (four samples "
+                 "a wavelength): a shorter dip is not seen.")
+    if short is not None:
+        notes.append(f"Dips shorter than D1's band were searched in the mid-ordinate of a {SHORT_CHORD:g} m chord of "
+                     f"the raw level from {short_threshold * 1e3:.3g} mm: {short_text}.")
+    elif rec.measured.kind == "band":
+        notes.append(f"A {rec.measured.name} recording barely holds dips shorter than its band's short edge "
+                     f"({rec.measured.band[0]:g} m): such dips (joints, welds) are not screened here.")
     sections = _sections(rec, searched_signal(rec))
     return Screening(defects, sections, assessments, V, float(threshold), why, tuple(notes), options, unexplained, found,
-                     rec.measured, rec.step)
+                     rec.measured, rec.step, short_threshold, short_text)
+
+
+def _robust_std(values):
+    """1.4826 × the median absolute deviation of the finite values: the standard deviation of a normal
+    background, not raised by the dips in it."""
+    v = np.asarray(values, dtype=float)
+    v = v[np.isfinite(v)]
+    return float(1.4826 * np.median(np.abs(v - np.median(v)))) if v.size else 0.0
+
+
+def _explained(found, m, threshold):
+    """(the marks a cosine dip explains, the others): a mark whose fitted dip does not reach half the
+    threshold in the searched signal ``m`` is no dip of that shape (a hump's flank, a wave of the
+    background) — kept apart, counted, not judged."""
+    explained = np.asarray(found["sagitta"] * _gain(m, np.clip(found["wavelength"], 1e-3, 500.0))) >= 0.5 * threshold
+    kept = found[explained]
+    kept.attrs = found.attrs
+    return kept, found[~explained].copy()
 
 
 def _candidates(found):
@@ -523,19 +680,33 @@ def _tabled(found, speed, options):
     calm = r.surely_pass_below(alphas[inside], speed, low)
     good = np.zeros(lams.size, dtype=bool)
     good[inside] = j.sure & j.acceptable
+    beam = np.zeros(lams.size, dtype=bool)
+    beam[inside] = j.model == "beam"
     at = np.full(lams.size, -1)
     at[inside] = np.arange(inside.sum())
-    out = {}
+    out, provisional = {}, []
     for label in found.index:
         mine = np.flatnonzero(labels == label)
-        if not good[mine].all():
+        if not inside[mine].all():
             continue
         k = mine[int(np.argmax(j.utilisation[at[mine]]))]  # the most unfavourable candidate
         i = at[k]
-        if not calm[i]:
-            continue
-        out[label] = (float(lams[k]), float(alphas[k]), float(j.contact_force[i]), float(j.allowable_sagitta[i]),
-                      float(j.utilisation[i]), str(j.governed_by[i]), float(j.frequency_ratio[i]), mine.size - 1)
+        if good[mine].all() and calm[i]:
+            out[label] = (float(lams[k]), float(alphas[k]), float(j.contact_force[i]), float(j.allowable_sagitta[i]),
+                          float(j.utilisation[i]), str(j.governed_by[i]), float(j.frequency_ratio[i]), mine.size - 1,
+                          "paper", speed)
+        elif beam[mine].any() and not options.get("beam_verdicts", False):
+            provisional.append((label, k, i, mine.size - 1))
+    if provisional:  # the beam model's ground, judged off the tables with the paper's increment raised
+        idx = np.array([i for _, _, i, _ in provisional])
+        allowed = ranking.Ranking(r.wavelengths[idx], r.rails[idx], options["case"], options["vehicle"],
+                                  track_class=options["track_class"], traffic=options["traffic"],
+                                  curve=options["curve"], damping_ratio=options["damping_ratio"]
+                                  ).allowable_speeds(alphas[inside][idx], speed, low)
+        for (label, k, i, others), v in zip(provisional, allowed):
+            out[label] = (float(lams[k]), float(alphas[k]), float(j.contact_force[i]), float(j.allowable_sagitta[i]),
+                          float(j.utilisation[i]), str(j.governed_by[i]), float(j.frequency_ratio[i]), others,
+                          "beam (provisional)", float(v))
     return out
 
 
@@ -547,12 +718,19 @@ def _judge(found, speed, options):
     rows, assessments = [], {}
     for i, row in found.iterrows():
         if i in tabled:
-            lam, alpha, force, allowed, u, governed, n, others = tabled[i]
+            lam, alpha, force, allowed, u, governed, n, others, model, allowed_speed = tabled[i]
             note = str(row.get("note") or "")
             if others:
                 note = ((note + "; ") if note else "") + (f"λ not resolved: judged at the most unfavourable "
                                                           f"consistent λ, {lam:.3g} m ({others} considered)")
-            rows.append((lam, alpha, force, allowed, speed, u, governed, True, "paper", n, note, False))
+            if model != "paper":
+                note = ((note + "; ") if note else "") + (
+                    f"provisional: n = {n:.3g} < {assessment.PAPER_MODEL_FROM_N:g}, where the beam model gives the "
+                    "verdict; here the paper's increment raised by the shipped map's lowest ratio "
+                    "(Screening.assessment runs the beam model)")
+            rows.append((lam, alpha, force, allowed, allowed_speed, u, governed, bool(u <= 1.0 and allowed_speed >= speed
+                                                                                     * (1 - 1e-12)),
+                         model, n, note, False))
             continue
         a, lam, alpha, allowed_speed, note = _verdict(row, speed, case, vehicle, options)
         if a is None:
