@@ -2,8 +2,9 @@
 
 The paper's model is the unsprung mass plus a participating track mass on one spring
 h_TRACK. Here the rail is a beam on discrete sleepers and the wheel touches it through a
-Hertz contact spring, as in ROSE, STEM, TTB-2D, railFE and DIFF — the model the paper's
-is an idealisation of, so that :mod:`railnb.model_comparison` can say where it holds.
+Hertz contact spring, as in ROSE, STEM, railFE and DIFF (TTB-2D has the rail, pads, sleepers
+and ballast but no Hertz spring) — the model the paper's is an idealisation of, so that
+:mod:`railnb.model_comparison` can say where it holds.
 
 The equations
 -------------
@@ -102,6 +103,8 @@ __all__ = [
     "run",
     "moving_load",
     "UIC60_MASS",
+    "UIC60_SHEAR_STIFFNESS",
+    "STEEL_DENSITY",
     "PAD_LOSS_FACTOR",
     "PAD_DAMPING_FREQUENCY",
     "FOUNDATION_LOSS_FACTOR",
@@ -111,6 +114,12 @@ __all__ = [
 #: Mass of a UIC60 (60E1) rail per metre, from :data:`railnb.presets.RAILS` (the paper
 #: prints none). [kg/m]
 UIC60_MASS = _presets.RAILS["60E1"].mass.value
+
+#: Shear stiffness κGA of a UIC60 rail for a Timoshenko beam: κ ≈ 0.4, G = 81 GPa,
+#: A = 7.67e-3 m² (typical values, not from a table of :mod:`railnb.presets`). [N]
+UIC60_SHEAR_STIFFNESS = 0.4 * 81e9 * 7.67e-3
+#: Density of rail steel, for the rotary inertia ρJ of a Timoshenko rail (typical). [kg/m³]
+STEEL_DENSITY = 7850.0
 
 #: Loss factor η_p of the rail pad in :meth:`DiscreteTrack.from_case`'s illustrative
 #: damping, c_p = η_p k_p/(2π f_p): the pad's loss factor of [5]. [-]
@@ -169,7 +178,8 @@ class DiscreteTrack:
     """One rail on discrete sleepers: pad, sleeper mass, foundation, repeated every ℓ.
 
     .. math:: \\rho_{total} = \\frac{k_p k_b}{k_p + k_b}, \\qquad
-              f_{pp} = \\frac{\\pi}{2 \\ell^2} \\sqrt{\\frac{E J}{m_r}}
+              c_{cr} = \\left(\\frac{4 k E J}{m_0^2}\\right)^{1/4}, \\quad
+              k = \\frac{\\rho_{total}}{\\ell}, \\quad m_0 = m_r + \\frac{m_s}{\\ell}
 
     Parameters
     ----------
@@ -207,9 +217,11 @@ class DiscreteTrack:
 
     Notes
     -----
-    The pinned–pinned frequency f_pp above is the Euler–Bernoulli rail's between rigid
-    supports (1425 Hz for UIC60 at 0.6 m; shear lowers it towards the ~1 kHz usually
-    quoted). The model is a ring: no ends to reflect waves; its length is checked
+    :attr:`pinned_pinned_frequency` is the rail's own between rigid supports: 1425 Hz for
+    the Euler–Bernoulli UIC60 at 0.6 m, 1070 Hz for the Timoshenko one (:meth:`with_shear`),
+    near the ~1 kHz usually quoted. :attr:`critical_speed` is the track critical speed of
+    the rail with its sleepers' mass spread along it (1361 km/h for the case study). The
+    model is a ring: no ends to reflect waves; its length is checked
     against the decay of the static deflection line (at 15 L from the load, half the
     shortest ring, e^{-15}) and doubled in the tests (the peak force moves < 0.1 %). That
     holds with the pads' and the foundation's damping; without it the waves a wheel sends
@@ -388,9 +400,81 @@ class DiscreteTrack:
         return math.sqrt(self.E * self.J / self.shear_stiffness)
 
     @property
+    def smeared_mass(self) -> float:
+        """m₀ = m_r + m_s/ℓ: the rail and its sleepers per metre, the mass of Eq. (8). [kg/m]"""
+        return self.rail_mass + self.sleeper_mass / self.spacing
+
+    @property
+    def critical_speed(self) -> float:
+        r"""The track critical speed of this track: the rail with its sleepers' mass spread along it.
+
+        .. math:: c_{cr} = \left(\frac{4 k E J}{m_0^2}\right)^{1/4}, \qquad
+                  k = \frac{\rho_{total}}{\ell}, \quad m_0 = m_r + \frac{m_s}{\ell}
+
+        :func:`railnb.winkler.critical_speed` of the smeared track: below the sleepers' own
+        resonance on the pads (240 Hz for the case study) they move with the rail, so their
+        mass counts. The rail's mass alone would give a speed twice as high (2786 against
+        1361 km/h for the case study), one the discrete track never reaches: a load moving on
+        it deflects it most near 280 m/s (:func:`run` refuses speeds above 0.9 c_cr). [m/s]
+
+        Examples
+        --------
+        >>> from railnb.presets import CASE_STUDY
+        >>> round(DiscreteTrack.from_case(CASE_STUDY).critical_speed * 3.6)
+        1361
+        """
+        k = self.rho_total / self.spacing
+        return (4.0 * k * self.E * self.J / self.smeared_mass**2) ** 0.25
+
+    @property
     def pinned_pinned_frequency(self) -> float:
-        """Euler–Bernoulli pinned–pinned frequency π/(2ℓ²)·√(EJ/m_r). [Hz]"""
-        return math.pi / (2 * self.spacing**2) * math.sqrt(self.E * self.J / self.rail_mass)
+        r"""The rail's first pinned–pinned frequency: one span ℓ between rigid supports.
+
+        .. math:: \frac{\rho J\, m_r}{\kappa G A}\,\omega^4
+                  - \left(m_r + \rho J\, q^2 + \frac{E J\, q^2\, m_r}{\kappa G A}\right)\omega^2
+                  + E J\, q^4 = 0, \qquad q = \frac{\pi}{\ell},
+
+        the lower root, f_pp = ω/2π, with the rail's own shear stiffness κGA
+        (``shear_stiffness``; none: 1/κGA = 0) and rotary inertia ρJ (``rotary_inertia``).
+        For an Euler–Bernoulli rail it is π/(2ℓ²)·√(EJ/m_r). [Hz]
+
+        Notes
+        -----
+        The simply supported Timoshenko beam's frequency equation (Timoshenko, 1921); the
+        tests check it against the discrete track's own wave at the Brillouin-zone edge and
+        its Euler–Bernoulli limit. :func:`run` picks its time step and the modes it keeps
+        from the Euler–Bernoulli value, the higher, for either rail.
+
+        Examples
+        --------
+        >>> from railnb.presets import CASE_STUDY
+        >>> t = DiscreteTrack.from_case(CASE_STUDY)
+        >>> round(t.pinned_pinned_frequency), round(t.with_shear().pinned_pinned_frequency)
+        (1425, 1070)
+        """
+        q2 = (math.pi / self.spacing) ** 2
+        EJ, m, rho_j = self.E * self.J, self.rail_mass, self.rotary_inertia
+        s = 0.0 if self.shear_stiffness is None else 1.0 / self.shear_stiffness
+        a, b, c = rho_j * m * s, m + rho_j * q2 + EJ * q2 * m * s, EJ * q2 * q2
+        omega2 = 2.0 * c / (b + math.sqrt(b * b - 4.0 * a * c))  # the lower root, without cancellation
+        return math.sqrt(omega2) / (2 * math.pi)
+
+    def with_shear(self, shear_stiffness=UIC60_SHEAR_STIFFNESS, density=STEEL_DENSITY):
+        """The same track with a Timoshenko rail: shear stiffness κGA and rotary inertia ρJ.
+
+        Parameters
+        ----------
+        shear_stiffness : float, optional
+            κGA; by default UIC60's (:data:`UIC60_SHEAR_STIFFNESS`). [N]
+        density : float, optional
+            ρ of the rail, for ρJ; by default steel's (:data:`STEEL_DENSITY`). [kg/m³]
+
+        Returns
+        -------
+        DiscreteTrack
+        """
+        return self.replace(shear_stiffness=shear_stiffness,
+                            rotary_inertia=_positive("density", density, "kg/m^3") * self.J)
 
     def smeared_deflection(self, load) -> float:
         """Zimmermann's deflection under a static load on the smeared support. [m]"""
@@ -751,7 +835,7 @@ class RunResult:
 
 def _resolution(track, wheel, speed, profile, time_step):
     """Pick or check the time step; refuse what the model cannot resolve."""
-    f_pp = track.pinned_pinned_frequency
+    f_pp = _euler_bernoulli_pinned_pinned(track)
     m_e = track.rail_mass * track.spacing
     f_h = math.sqrt(wheel.contact_stiffness * (1 / wheel.mass + 1 / m_e)) / (2 * math.pi)
     t_short = 1.0 / max(f_pp, f_h)
@@ -807,11 +891,11 @@ def run(track, wheel, speed, profile, sleeper_offset=0.0, *, time_step=None, bef
     wheel : Wheel
         The wheel.
     speed : float
-        Running speed V, in (0, 0.9·V_s) with V_s = (4kEJ/(m_r + m_s/ℓ)²)^¼ the critical
-        speed of the rail with its sleepers' mass spread along it (378 m/s for the case
-        study). The track critical speed c_cr = (4kEJ/m_r²)^¼ of the rail alone, 774 m/s,
-        would admit speeds past the discrete track's own resonance: a moving load deflects
-        it most, 1.11× static, near 280 m/s. [m/s]
+        Running speed V, in (0, 0.9·V_s) with V_s = (4kEJ/(m_r + m_s/ℓ)²)^¼ the track
+        critical speed, of the rail with its sleepers' mass spread along it
+        (:attr:`DiscreteTrack.critical_speed`, 378 m/s for the case study). The rail's mass
+        alone, (4kEJ/m_r²)^¼ = 774 m/s, would admit speeds past the discrete track's own
+        resonance: a moving load deflects it most, 1.11× static, near 280 m/s. [m/s]
     profile : Profile
         The dip under the wheel (:func:`cosine_dip`, :func:`dipped_joint`,
         :func:`sampled_profile`, :func:`flat`).
@@ -869,8 +953,7 @@ def run(track, wheel, speed, profile, sleeper_offset=0.0, *, time_step=None, bef
         raise TypeError(f"wheel must be a Wheel; got {type(wheel).__name__}")
     if not isinstance(profile, Profile):
         raise TypeError(f"profile must be a Profile; got {type(profile).__name__}")
-    mass = track.rail_mass + track.sleeper_mass / track.spacing  # rail and sleepers, per metre
-    v_s = (4 * track.rho_total / track.spacing * track.E * track.J / mass**2) ** 0.25
+    v_s = track.critical_speed  # V_s: the rail with its sleepers' mass spread along it
     V = _scalar("speed", speed, "m/s", 0.0, 0.9 * v_s, low_open=True,
                 hint=f"The model is for speeds below V_s = {v_s:.4g} m/s, the critical speed of "
                 f"the rail with its sleepers' mass spread along it (the discrete track deflects "
@@ -1013,4 +1096,11 @@ def _cut(track, wheel=None):
     if wheel is not None:
         m_e = track.rail_mass * track.spacing
         f_h = math.sqrt(wheel.contact_stiffness * (1 / wheel.mass + 1 / m_e)) / (2 * math.pi)
-    return 2 * math.pi * 4 * max(track.pinned_pinned_frequency, f_h)
+    return 2 * math.pi * 4 * max(_euler_bernoulli_pinned_pinned(track), f_h)
+
+
+def _euler_bernoulli_pinned_pinned(track):
+    """π/(2ℓ²)·√(EJ/m_r): the Euler–Bernoulli rail's pinned–pinned frequency, which sets the
+    time step and the modes kept for either rail (a Timoshenko rail's own is lower, so it is
+    resolved at least as finely). [Hz]"""
+    return math.pi / (2 * track.spacing**2) * math.sqrt(track.E * track.J / track.rail_mass)

@@ -86,6 +86,46 @@ def test_timoshenko_rail_lowers_the_pinned_pinned_resonance(case_track):
     assert 0.75 * pp(eb) < pp(tim) < 0.95 * pp(eb)
 
 
+def test_pinned_pinned_frequency_honours_the_rails_shear_and_rotary_inertia(case_track):
+    """DiscreteTrack.pinned_pinned_frequency is the simply supported span's: for a Timoshenko rail
+    the lower root of the frequency equation, computed here by its own (numpy's roots), the
+    discrete track's own pinned–pinned wave (its Bloch mode at q = π), and Euler–Bernoulli's
+    π/(2ℓ²)·√(EJ/m_r) in the limit κGA → ∞, ρJ → 0."""
+    EJ, m, ell = case_track.E * case_track.J, case_track.rail_mass, case_track.spacing
+    euler = math.pi / (2 * ell**2) * math.sqrt(EJ / m)
+    assert case_track.pinned_pinned_frequency == pytest.approx(euler, rel=1e-14)
+    kGA, rho_j = interaction.UIC60_SHEAR_STIFFNESS, interaction.STEEL_DENSITY * case_track.J
+    tim = case_track.with_shear()
+    assert (tim.shear_stiffness, tim.rotary_inertia) == (kGA, rho_j)
+    q = math.pi / ell
+    roots = np.roots([rho_j * m / kGA, -(m + rho_j * q**2 + EJ * q**2 * m / kGA), EJ * q**4])  # in ω²
+    closed = math.sqrt(roots.real.min()) / (2 * math.pi)
+    assert tim.pinned_pinned_frequency == pytest.approx(closed, rel=1e-12)
+    assert round(tim.pinned_pinned_frequency) == 1070  # notebook 09: near the ~1 kHz quoted for UIC60
+    f = np.sort(np.abs(tim._bloch.lam[-1].imag)) / (2 * np.pi)
+    assert f[np.argmin(abs(f - closed))] == pytest.approx(closed, rel=0.01)  # the track's own wave
+    # shear alone: ω_EB/√(1 + q²EJ/κGA); then the Euler–Bernoulli limit
+    shear_only = case_track.replace(shear_stiffness=kGA).pinned_pinned_frequency
+    assert shear_only == pytest.approx(euler / math.sqrt(1 + q**2 * EJ / kGA), rel=1e-12)
+    for stiff in (1e12, 1e16):
+        limit = case_track.replace(shear_stiffness=stiff, rotary_inertia=1e-6 * rho_j).pinned_pinned_frequency
+        assert limit == pytest.approx(euler, rel=10 * EJ * q**2 / stiff + 1e-6)
+    with pytest.raises(ValueError, match=r"^density \[kg/m\^3\]"):
+        case_track.with_shear(density=-1.0)
+
+
+def test_critical_speed_counts_the_sleepers(case_track):
+    """One track critical speed per track: Winkler's c_cr of the rail with its sleepers' mass spread
+    along it, m₀ = m_r + m_s/ℓ (the case's m0, so notebook 07's 1361 km/h), k = ρ_total/ℓ; the
+    rail's mass alone would give 2786 km/h."""
+    k = case_track.rho_total / case_track.spacing
+    assert case_track.smeared_mass == pytest.approx(CASE_STUDY.m0, rel=1e-12)
+    assert case_track.critical_speed == pytest.approx(
+        winkler.critical_speed(CASE_STUDY.E, CASE_STUDY.J, CASE_STUDY.m0, CASE_STUDY.rho / CASE_STUDY.spacing), rel=1e-12)
+    assert round(case_track.critical_speed * 3.6) == 1361
+    assert round(float(winkler.critical_speed(case_track.E, case_track.J, case_track.rail_mass, k)) * 3.6) == 2786
+
+
 # --- statics and the smeared support ---------------------------------------------------
 
 
