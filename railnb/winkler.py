@@ -92,6 +92,8 @@ __all__ = [
     "deflection",
     "dynamic_amplification",
     "peak_position",
+    "point_stiffness",
+    "apparent_mass",
 ]
 
 #: Largest speed ratio V/c_cr and damping ratio ζ_W accepted: far beyond any track,
@@ -151,6 +153,13 @@ def critical_speed(E, J, rail_mass, foundation_modulus):
     >>> from railnb.presets import CASE_STUDY as c
     >>> round(critical_speed(c.E, c.J, 60.21, c.rho / c.spacing), 1)
     773.8
+
+    With the sleepers' mass spread along the rail (the case's m₀ = 252 kg/m), which moves
+    with the rail at these frequencies: 378 m/s, 1361 km/h — the track critical speed
+    railnb gives a track (:attr:`railnb.interaction.DiscreteTrack.critical_speed`).
+
+    >>> round(critical_speed(c.E, c.J, c.m0, c.rho / c.spacing) * 3.6)
+    1361
     """
     E, J, m, k = _beam(E, J, rail_mass, foundation_modulus)
     return as_output((4.0 * k * E * J / m**2) ** 0.25)
@@ -510,3 +519,103 @@ def _peak(alpha, zeta):
     amp = np.take_along_axis(values, best[None], axis=0)[0]
     where = np.take_along_axis(candidates, best[None], axis=0)[0]
     return amp, where
+
+
+def point_stiffness(frequency, E, J, rail_mass, foundation_modulus, foundation_damping=0.0):
+    r"""The dynamic stiffness of the rail under a harmonic point load that stands still.
+
+    .. math:: E J\, w'''' + (k + i\omega c - m\omega^2)\, w = P e^{i\omega t}\,\delta(x)
+              \quad\Rightarrow\quad
+              K(\omega) = \frac{P}{w(0)} = 8 E J \beta^3
+              = 2\sqrt 2\, (E J)^{1/4} \left(k + i\omega c - m\omega^2\right)^{3/4}
+
+    with β⁴ = (k + iωc − mω²)/(4EJ), the principal root (Zimmermann's line at ω = 0).
+    K(0) = 2√2 (EJ)^{1/4} k^{3/4} is the paper's h_TRACK of Eq. (8) with k = ρ/ℓ.
+
+    Parameters
+    ----------
+    frequency : array_like
+        f = ω/2π, ≥ 0. [Hz]
+    E, J, rail_mass, foundation_modulus : array_like
+        As in :func:`critical_speed`; ``rail_mass`` the mass per metre that moves with the
+        rail (with the sleepers' share: m₀). [Pa], [m⁴], [kg/m], [N/m²]
+    foundation_damping : array_like, optional
+        c per metre of rail, ≥ 0. [N·s/m²]
+
+    Returns
+    -------
+    complex or ndarray
+        K(ω): its real part the stiffness less the inertia, its imaginary part ω times the
+        damping. [N/m]
+
+    Notes
+    -----
+    Undamped above the cut-off √(k/m)/2π the bracket is negative: the principal root of
+    k − mω² + i0 is taken, the limit of vanishing damping (a wave carries energy away).
+
+    Examples
+    --------
+    At rest it is h_TRACK (the case study's 85.4 kN/mm with k = ρ/ℓ):
+
+    >>> from railnb.presets import CASE_STUDY as c
+    >>> round(float(point_stiffness(0.0, c.E, c.J, c.m0, c.rho / c.spacing).real) / 1e6, 2)
+    85.4
+    """
+    f = check("frequency", frequency, "Hz", 0.0)
+    E, J, m, k = _beam(E, J, rail_mass, foundation_modulus)
+    c = check("foundation_damping", foundation_damping, "N s/m^2", 0.0)
+    w = 2.0 * np.pi * f
+    bracket = (k - m * w * w) + 1j * (w * c + 0.0)
+    out = 2.0 * np.sqrt(2.0) * (E * J) ** 0.25 * bracket**0.75
+    return out if out.ndim else complex(out)
+
+
+def apparent_mass(frequency, E, J, rail_mass, foundation_modulus, foundation_damping=0.0):
+    r"""The mass the rail seems to have under a harmonic point load: (K(0) − Re K(ω))/ω².
+
+    .. math:: m_a(\omega) = \frac{K(0) - \mathrm{Re}\, K(\omega)}{\omega^2}
+              \ \xrightarrow{\ \omega \to 0,\ c = 0\ }\ \frac{3}{4}\, m_{TRACK},
+              \qquad m_{TRACK} = 2\sqrt 2\, m \left(\frac{E J}{k}\right)^{1/4}
+
+    (:func:`point_stiffness`): the mass a one-mass model on the spring K(0) = h_TRACK needs
+    to have the rail's dynamic stiffness at ω — the mass that moves with the load. m_TRACK
+    is the paper's participating mass (Eq. 8, with m = m₀ and k = ρ/ℓ); the ¾ is the
+    exponent of (k − mω²)^{3/4} to first order in ω². Undamped it grows to m_TRACK at the
+    cut-off √(k/m)/2π, where Re K = 0.
+
+    Parameters
+    ----------
+    frequency : array_like
+        f = ω/2π, > 0. [Hz]
+    E, J, rail_mass, foundation_modulus, foundation_damping : array_like
+        As in :func:`point_stiffness`. [Pa], [m⁴], [kg/m], [N/m²], [N·s/m²]
+
+    Returns
+    -------
+    float or ndarray
+        m_a. [kg]
+
+    Examples
+    --------
+    The case study's smeared track (m₀ = 252 kg/m), undamped, at the 15.6 Hz of its 5.35 m
+    dip and the 57.5 Hz of the paper's worst dip (1.45 m) at 300 km/h: 0.75 and 0.84 of
+    its m_TRACK = 426 kg:
+
+    >>> from railnb.presets import CASE_STUDY as c
+    >>> beam = (c.E, c.J, c.m0, c.rho / c.spacing)
+    >>> [round(float(apparent_mass(f, *beam)) / c.m_track, 2) for f in (15.6, 57.5)]
+    [0.75, 0.84]
+    """
+    f = check("frequency", frequency, "Hz", 0.0, low_open=True)
+    E, J, m, k = _beam(E, J, rail_mass, foundation_modulus)
+    c = check("foundation_damping", foundation_damping, "N s/m^2", 0.0)
+    w = 2.0 * np.pi * f
+    static = 2.0 * np.sqrt(2.0) * (E * J) ** 0.25 * k**0.75  # K(0)
+    # K(ω)/K(0) − 1 = (1 + x + iy)^{3/4} − 1 = e^{a + ib} − 1, x = −mω²/k, y = ωc/k, taken without
+    # the cancellation at small ω: a = ¾·½·log1p(2x + x² + y²), b = ¾·atan2(y, 1 + x), and
+    # Re(e^{a+ib} − 1) = expm1(a)·cos b − 2 sin²(b/2).
+    x, y = -m * w * w / k, w * c / k
+    with np.errstate(divide="ignore"):  # at the undamped cut-off |1 + z| = 0: a = −∞, Re K = 0
+        a = 0.375 * np.log1p(2.0 * x + x * x + y * y)
+    b = 0.75 * np.arctan2(y, 1.0 + x)
+    return as_output(-static * (np.expm1(a) * np.cos(b) - 2.0 * np.sin(b / 2) ** 2) / (w * w))

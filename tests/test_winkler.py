@@ -667,3 +667,61 @@ def test_types_are_checked():
         winkler.deflection(0.0, "300", P, *RAIL)
     with pytest.raises(TypeError, match="damping_ratio"):
         winkler.dynamic_amplification(0.5, True)
+
+
+# --- the rail under a harmonic point load: dynamic stiffness and apparent mass -----------------
+
+
+@pytest.mark.parametrize("f, zeta", [(0.0, 0.0), (15.6, 0.0), (57.5, 0.0), (30.0, 0.3), (120.0, 0.1)])
+def test_point_stiffness_is_the_inverse_of_the_receptance_integral(f, zeta):
+    """w(0)/P = (1/π)∫₀^∞ dξ/(EJξ⁴ + k + iωc − mω²), integrated by quad (an independent oracle,
+    not the closed form's root); at rest K is h_TRACK of Eq. (8) with k = ρ/ℓ."""
+    m0 = CS.m0
+    w = 2 * np.pi * f
+    c = zeta * 2 * np.sqrt(K * m0)
+    kappa = K - m0 * w * w + 1j * w * c
+
+    def part(fn):
+        return quad(lambda x: fn(1.0 / (E * J * x**4 + kappa)), 0.0, np.inf, limit=400, epsabs=0, epsrel=1e-12)[0]
+
+    receptance = (part(np.real) + 1j * part(np.imag)) / np.pi
+    K_w = winkler.point_stiffness(f, E, J, m0, K, c)
+    assert K_w == pytest.approx(1.0 / receptance, rel=1e-9)
+    if f == 0.0:
+        assert K_w.real == pytest.approx(track.dynamic_stiffness(E, J, CS.rho, CS.spacing), rel=1e-12)
+
+
+def test_apparent_mass_is_three_quarters_of_m_track_at_low_frequency_and_nearly_constant():
+    """Undamped, (K(0) − Re K)/ω² → ¾·m_TRACK (Eq. 8 with m₀) as ω → 0, and grows to m_TRACK at the
+    cut-off √(k/m)/2π; with the case study's damping (Γ·Ā/ℓ, notebook 09) it stays within
+    0.71–0.74 of m_TRACK over the dips' 15–58 Hz at 300 km/h."""
+    m0 = CS.m0
+    m_track = track.participating_mass(m0, E, J, CS.rho, CS.spacing)
+    assert float(winkler.apparent_mass(1e-3, E, J, m0, K)) == pytest.approx(0.75 * m_track, rel=1e-9)
+    f_low = np.array([0.5, 20.0])
+    direct = (winkler.point_stiffness(0.0, E, J, m0, K).real - winkler.point_stiffness(f_low, E, J, m0, K).real)
+    np.testing.assert_allclose(winkler.apparent_mass(f_low, E, J, m0, K), direct / (2 * np.pi * f_low) ** 2, rtol=1e-6)
+    cut = np.sqrt(K / m0) / (2 * np.pi)
+    assert float(winkler.apparent_mass(cut, E, J, m0, K)) == pytest.approx(m_track, rel=1e-9)
+    f = np.linspace(15.0, 58.0, 44)
+    undamped = winkler.apparent_mass(f, E, J, m0, K) / m_track
+    assert np.all(np.diff(undamped) > 0) and 0.75 < undamped[0] < undamped[-1] < 0.85
+    from railnb import interaction, model_comparison
+
+    t = interaction.DiscreteTrack.from_case(CS)
+    one = model_comparison.equivalent_one_dof(t, interaction.Wheel(CS.m_nsm, CS.Q))
+    gamma = 2 * one.damping_ratio * np.sqrt(one.h_track * (one.m_nsm + one.m_track))  # Γ of the paper's model
+    c = gamma * float(track.static_reaction_ratio(E, J, CS.rho, CS.spacing)) / CS.spacing
+    damped = winkler.apparent_mass(f, E, J, m0, K, c) / m_track
+    assert 0.71 < damped.min() and damped.max() < 0.74 and np.ptp(damped) < 0.03
+
+
+def test_point_stiffness_broadcasts_and_checks_its_input():
+    out = winkler.point_stiffness(np.array([[0.0], [10.0]]), E, J, np.array([60.0, 250.0]), K)
+    assert out.shape == (2, 2) and np.iscomplexobj(out)
+    assert isinstance(winkler.point_stiffness(10.0, E, J, 60.0, K), complex)
+    assert isinstance(winkler.apparent_mass(10.0, E, J, 60.0, K), float)
+    with pytest.raises(ValueError, match=r"^frequency \[Hz\]"):
+        winkler.apparent_mass(0.0, E, J, 60.0, K)
+    with pytest.raises(ValueError, match=r"^foundation_damping \[N s/m\^2\]"):
+        winkler.point_stiffness(10.0, E, J, 60.0, K, -1.0)
