@@ -48,8 +48,9 @@ import numpy as np
 from . import defect, export, interaction, track
 from ._validation import check
 
-__all__ = ["OneDof", "equivalent_one_dof", "one_dof_contact_force", "one_dof_track_force",
-           "increment_ratio", "increment_map"]
+__all__ = ["OneDof", "equivalent_one_dof", "with_track_mass", "one_dof_contact_force", "one_dof_track_force",
+           "increment_ratio", "increment_map", "JointPeaks", "joint_peaks", "JointForces", "dipped_joint_forces",
+           "SleeperRipple", "sleeper_ripple"]
 
 
 class OneDof(NamedTuple):
@@ -60,6 +61,11 @@ class OneDof(NamedTuple):
     m_nsm: float  #: [kg]
     damping_ratio: float  #: [-]
     natural_period: float  #: [s]
+
+    @property
+    def damping(self) -> float:
+        """The track's damping Γ = 2ζ√(h_TRACK M), M = m_NSM + m_TRACK. [N·s/m]"""
+        return 2.0 * self.damping_ratio * math.sqrt(self.h_track * (self.m_nsm + self.m_track))
 
 
 def equivalent_one_dof(track_, wheel):
@@ -99,8 +105,7 @@ def equivalent_one_dof(track_, wheel):
     t = track_
     rho = t.rho_total
     h = float(track.dynamic_stiffness(t.E, t.J, rho, t.spacing))
-    m0 = t.rail_mass + t.sleeper_mass / t.spacing
-    m_track = float(track.participating_mass(m0, t.E, t.J, rho, t.spacing))
+    m_track = float(track.participating_mass(t.smeared_mass, t.E, t.J, rho, t.spacing))
     M = wheel.mass + m_track
     w = math.sqrt(h / M)
     kp, kb = t.pad_stiffness + 1j * w * t.pad_damping, t.foundation_stiffness + 1j * w * t.foundation_damping
@@ -108,6 +113,39 @@ def equivalent_one_dof(track_, wheel):
     gamma = c_eq / float(track.static_reaction_ratio(t.E, t.J, rho, t.spacing))
     zeta = gamma / (2 * math.sqrt(h * M))
     return OneDof(h, m_track, wheel.mass, zeta, 2 * math.pi / w)
+
+
+def with_track_mass(one_dof, m_track):
+    """The same paper's model with another participating mass: h_TRACK and Γ kept.
+
+    .. math:: T_n = 2\\pi\\sqrt{\\frac{m_{NSM} + m_{TRACK}}{h_{TRACK}}}, \\qquad
+              \\zeta = \\frac{\\Gamma}{2\\sqrt{h_{TRACK}(m_{NSM} + m_{TRACK})}}
+
+    For asking what the gap between the models owes to the mass alone (notebook 09): the
+    track's spring and dampers stay, T_n and ζ follow from the new mass.
+
+    Parameters
+    ----------
+    one_dof : OneDof
+        From :func:`equivalent_one_dof`.
+    m_track : float
+        The participating mass, ≥ 0. [kg]
+
+    Returns
+    -------
+    OneDof
+
+    Examples
+    --------
+    >>> d = OneDof(85.396e6, 426.0, 1000.0, 0.17, 0.02568)
+    >>> half = with_track_mass(d, 213.0)
+    >>> round(half.natural_period * 1e3, 2), round(half.damping / d.damping, 12)
+    (23.68, 1.0)
+    """
+    m_track = float(check("m_track", m_track, "kg", 0.0))
+    M = one_dof.m_nsm + m_track
+    return one_dof._replace(m_track=m_track, natural_period=2.0 * math.pi * math.sqrt(M / one_dof.h_track),
+                            damping_ratio=one_dof.damping / (2.0 * math.sqrt(one_dof.h_track * M)))
 
 
 def one_dof_contact_force(one_dof, speed, wavelength, sagitta, s):
@@ -227,7 +265,7 @@ def _dip_sagitta(sagitta):
 
 
 def increment_ratio(track_, wheel, speed, wavelength, sagitta, *, reference="flat", after=3.0,
-                    **run_options):
+                    one_dof=None, **run_options):
     """Peak contact-force increment of the paper's model over the beam model's.
 
     .. math:: \\text{ratio} = \\frac{\\max_s P_{1DOF}(s)}{\\max_s \\left(P_{beam}(s) - P_{ref}(s)\\right)},
@@ -250,6 +288,10 @@ def increment_ratio(track_, wheel, speed, wavelength, sagitta, *, reference="fla
         taken out); ``"static"`` the wheel load Q, so that the ripple counts.
     after : float, optional
         How far after the dip the peaks are sought. [m]
+    one_dof : OneDof, optional
+        The paper's model to set beside the beam model; by default
+        :func:`equivalent_one_dof` of ``track_`` and ``wheel`` (another, e.g. from
+        :func:`with_track_mass`, to change one part of it alone).
     **run_options
         Passed to :func:`railnb.interaction.run` (time_step, sleeper_offset, …).
 
@@ -285,8 +327,11 @@ def increment_ratio(track_, wheel, speed, wavelength, sagitta, *, reference="fla
     else:
         P = P - res.load
     beam = float(P[window].max())
-    one = float(one_dof_contact_force(equivalent_one_dof(track_, wheel), speed, wavelength,
-                                      sagitta, res.s[window]).max())
+    if one_dof is None:
+        one_dof = equivalent_one_dof(track_, wheel)
+    elif not isinstance(one_dof, OneDof):
+        raise TypeError(f"one_dof must be a OneDof or None; got {type(one_dof).__name__}")
+    one = float(one_dof_contact_force(one_dof, speed, wavelength, sagitta, res.s[window]).max())
     return one / beam
 
 
@@ -502,3 +547,208 @@ def paper_model_border(path=MAP_FILE, tolerance=0.1):
     """
     tolerance = float(check("tolerance", tolerance, "-", 0.0, low_open=True))
     return _border(str(path), tolerance)
+
+
+# -- what the paper's model cannot show: the dipped joint's P1 and P2, the sleepers' ripple ---------------
+
+#: Jenkins' window for P1 after the kink: the first peak within 0.5 ms (0.25–0.5 ms as commonly quoted). [s]
+P1_WINDOW = 0.5e-3
+
+
+class JointPeaks(NamedTuple):
+    """The peaks of a contact-force increment after a dipped joint's kink (:func:`joint_peaks`)."""
+
+    p1: float  #: P1 − Q: the largest increment within :data:`P1_WINDOW` of the kink. [N]
+    p1_time: float  #: when, after the kink. [s]
+    first_peak_time: float  #: the first local maximum after the kink (P1 is the first peak). [s]
+    ringing: float  #: the largest peak of the ringing after P1, before P2 is sought (up to T_n/8). [N]
+    ringing_time: float  #: [s]
+    p2: float  #: P2 − Q: the largest increment between T_n/8 and T_n/2 (the unsprung mass on the track). [N]
+    p2_time: float  #: [s]
+
+
+def joint_peaks(time, increment, natural_period):
+    """Jenkins' P1 and P2 in a force increment after a kink, by the windows railnb reads them in.
+
+    * P1: the largest increment within :data:`P1_WINDOW` (0.5 ms) of the kink — the wheel and
+      the rail bouncing on the contact spring;
+    * the ringing after it, up to T_n/8;
+    * P2: the largest increment between T_n/8 and T_n/2 — the unsprung mass on the track.
+
+    Parameters
+    ----------
+    time : array_like
+        Time since the wheel passed the kink, increasing. [s]
+    increment : array_like
+        The force's increment (over a run on a perfect rail, or over Q), same shape. [N]
+    natural_period : float
+        T_n of the paper's model of the track and wheel (:func:`equivalent_one_dof`), > 0. [s]
+
+    Returns
+    -------
+    JointPeaks
+
+    Examples
+    --------
+    A fast ring that dies out after the kink, on a slow hump that peaks at 6 ms:
+
+    >>> import numpy as np
+    >>> t = np.linspace(-2e-3, 20e-3, 22001)
+    >>> f = np.where(t > 0, 30e3 * np.sin(2 * np.pi * t / 1.2e-3) * np.exp(-t / 0.5e-3)
+    ...              + 25e3 * np.sin(np.pi * np.minimum(t, 12e-3) / 12e-3), 0.0)
+    >>> p = joint_peaks(t, f, 25.7e-3)
+    >>> round(p.p1_time * 1e3, 2), p.first_peak_time == p.p1_time, round(p.p2 / 1e3, 1), round(p.p2_time * 1e3, 1)
+    (0.24, True, 25.0, 6.0)
+    """
+    t = check("time", time, "s")
+    f = check("increment", increment, "N")
+    if t.ndim != 1 or t.shape != f.shape or t.size < 3:
+        raise ValueError(f"time [s] and increment [N] must be 1-D arrays of one length >= 3; got shapes "
+                         f"{t.shape} and {f.shape}.")
+    Tn = float(check("natural_period", natural_period, "s", 0.0, low_open=True))
+    spans = {"P1": (t >= 0) & (t <= P1_WINDOW), "the ringing": (t > P1_WINDOW) & (t <= Tn / 8),
+             "P2": (t > Tn / 8) & (t <= Tn / 2)}
+    for name, inside in spans.items():
+        if not inside.any():
+            raise ValueError(f"time [s] must cover the window of {name} after the kink (0 to T_n/2 = "
+                             f"{Tn / 2:.4g} s); got {float(t[0]):.4g} to {float(t[-1]):.4g}.")
+    peaks = []
+    for inside in spans.values():
+        i = int(np.argmax(np.where(inside, f, -np.inf)))
+        peaks += [float(f[i]), float(t[i])]
+    local = np.flatnonzero((f[1:-1] >= f[:-2]) & (f[1:-1] > f[2:]) & (t[1:-1] >= 0)) + 1
+    first = float(t[local[0]]) if local.size else float("nan")
+    return JointPeaks(peaks[0], peaks[1], first, peaks[2], peaks[3], peaks[4], peaks[5])
+
+
+class JointForces(NamedTuple):
+    """The wheel over a dipped joint in both models (:func:`dipped_joint_forces`)."""
+
+    time: np.ndarray  #: the beam model's time since the kink. [s]
+    beam: np.ndarray  #: its contact-force increment over its run on a perfect rail. [N]
+    beam_peaks: JointPeaks  #: P1, the ringing and P2 of ``beam``.
+    paper_time: np.ndarray  #: the paper's model's time since the kink. [s]
+    paper_contact: np.ndarray  #: its contact-force increment P. [N]
+    paper_track: np.ndarray  #: its force into the track F = h·z + Γż. [N]
+    paper_contact_p2: float  #: the largest P between T_n/8 and T_n/2. [N]
+    paper_track_p2: float  #: the largest F there. [N]
+    jenkins_p2: float  #: Jenkins' P2 − Q with the paper's m_TRACK, h_TRACK, Γ: a force into the track. [N]
+    natural_period: float  #: T_n of the paper's model. [s]
+    mass_ratio: float  #: m_NSM/M. [-]
+
+
+def dipped_joint_forces(track_, wheel, speed, angle, *, length=6.0, after=1.0):
+    """A dipped joint of total angle θ, crossed in the beam model and in the paper's model.
+
+    The beam model (:func:`railnb.interaction.run` over :func:`railnb.interaction.dipped_joint`,
+    less the same run on a perfect rail) gives the contact force's P1 and P2
+    (:func:`joint_peaks`). The paper's model of the same track and wheel
+    (:func:`equivalent_one_dof`, in the time domain from rest, :func:`railnb.irregularity.force_increment`
+    on the joint's profile sampled every 0.5 mm with a sample at the kink) gives both its
+    forces: after the kink its contact force is (m_NSM/M)·F, the track mass taking the
+    rest, so its contact P2 is m_NSM/M of its force into the track's. Jenkins' formula
+    (:func:`railnb.methods.jenkins_p2`) is the first peak of F, damped to first order in ζ:
+    **a force into the track** — compare the beam model's contact P2 with ``paper_contact_p2``,
+    and ``jenkins_p2`` with ``paper_track_p2``.
+
+    Parameters
+    ----------
+    track_, wheel : railnb.interaction.DiscreteTrack, railnb.interaction.Wheel
+        The beam model; the paper's is :func:`equivalent_one_dof` of them.
+    speed : float
+        V, > 0. [m/s]
+    angle : float
+        θ, the joint's total dip angle (Jenkins' 2α), in (0, 0.1]. [rad]
+    length : float, optional
+        Both ramps of the dipped zone (:func:`railnb.interaction.dipped_joint`). [m]
+    after : float, optional
+        Run-out after the dipped zone. [m]
+
+    Returns
+    -------
+    JointForces
+
+    Examples
+    --------
+    The case study at 100 km/h over a 5 mrad joint: the beam model's contact P2 is 1.28 times
+    the paper's model's; Jenkins' formula is 0.88 of the paper's own force into the track:
+
+    >>> from railnb import interaction
+    >>> from railnb.presets import CASE_STUDY
+    >>> j = dipped_joint_forces(interaction.DiscreteTrack.from_case(CASE_STUDY),
+    ...                         interaction.Wheel(1000.0, 112.5e3), 100 / 3.6, 5e-3)
+    >>> round(j.beam_peaks.p2 / j.paper_contact_p2, 2), round(j.jenkins_p2 / j.paper_track_p2, 2)
+    (1.28, 0.88)
+    """
+    from . import irregularity, methods
+
+    joint = interaction.dipped_joint(angle, length)
+    res = interaction.run(track_, wheel, speed, joint, after=after)
+    ref = interaction.run(track_, wheel, speed, interaction.flat(joint.end), after=after, time_step=res.time_step)
+    kink = joint.end / 2
+    one = equivalent_one_dof(track_, wheel)
+    t = (res.s - kink) / speed
+    beam = res.contact_force - ref.contact_force
+    dx = kink / math.ceil(kink / 0.5e-3)  # a sample at the kink, where the slope turns
+    x = np.arange(int(round((joint.end + after) / dx)) + 1) * dx
+    F, P = irregularity.force_increment(joint(x), dx, speed, one.h_track, one.m_nsm, one.m_track,
+                                        one.damping_ratio, force=("track", "contact"), from_rest=True)
+    tp = (x - kink) / speed
+    p2 = (tp > one.natural_period / 8) & (tp <= one.natural_period / 2)
+    jenkins = float(methods.jenkins_p2(0.0, joint_angle(joint), speed, one.m_nsm, one.m_track, one.h_track,
+                                       one.damping))
+    return JointForces(t, beam, joint_peaks(t, beam, one.natural_period), tp, P, F, float(P[p2].max()),
+                       float(F[p2].max()), jenkins, one.natural_period, one.m_nsm / (one.m_nsm + one.m_track))
+
+
+def joint_angle(joint):
+    """θ of a :func:`railnb.interaction.dipped_joint`: twice its ramps' slope. [rad]"""
+    quarter = joint.end / 4
+    return float(2 * joint(quarter) / quarter)
+
+
+class SleeperRipple(NamedTuple):
+    """The beam model's wheel on a perfect rail (:func:`sleeper_ripple`)."""
+
+    s: np.ndarray  #: wheel position. [m]
+    contact_force: np.ndarray  #: the contact force. [N]
+    sleepers: np.ndarray  #: sleeper positions in the run. [m]
+    peak_to_peak: float  #: the ripple, max − min of the contact force. [N]
+    strongest_frequency: float  #: where its spectrum peaks. [Hz]
+    passing_frequency: float  #: the sleeper-passing frequency V/ℓ. [Hz]
+
+
+def sleeper_ripple(track_, wheel, speed, *, length=3.0, before=0.6):
+    """The contact force of the beam model's wheel on a perfect rail: the sleeper-passing ripple.
+
+    The rail is stiffer over a sleeper than between two, so the wheel is shaken at V/ℓ; the
+    paper's model has no sleepers, and its contact force there is exactly Q.
+
+    Parameters
+    ----------
+    track_, wheel : railnb.interaction.DiscreteTrack, railnb.interaction.Wheel
+    speed : float
+        V, > 0. [m/s]
+    length : float, optional
+        How far the ripple is read, > 0 (from the periodic steady state). [m]
+    before : float, optional
+        The run-in before it, ≥ 0. [m]
+
+    Returns
+    -------
+    SleeperRipple
+
+    Examples
+    --------
+    >>> from railnb import interaction
+    >>> from railnb.presets import CASE_STUDY
+    >>> r = sleeper_ripple(interaction.DiscreteTrack.from_case(CASE_STUDY),
+    ...                    interaction.Wheel(1000.0, 112.5e3), 90 / 3.6)
+    >>> round(r.peak_to_peak / 1e3, 2), round(r.strongest_frequency, 1), round(r.passing_frequency, 1)
+    (1.72, 41.7, 41.7)
+    """
+    run = interaction.run(track_, wheel, speed, interaction.flat(length), before=before, after=0.0)
+    P = run.contact_force
+    spectrum = np.abs(np.fft.rfft(P - P.mean()))
+    strongest = float(np.fft.rfftfreq(P.size, run.time_step)[np.argmax(spectrum)])
+    return SleeperRipple(run.s, P, run.sleepers, float(np.ptp(P)), strongest, float(speed / track_.spacing))

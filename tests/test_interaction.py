@@ -462,27 +462,28 @@ def test_a_negligible_suspension_changes_nothing(case_track, wheel):
 def test_dipped_joint_shows_p1_and_p2_and_p2_matches_jenkins(case_track, wheel, speed_kmh, angle):
     """P1, the first peak (the largest within 0.5 ms of the kink), falls in Jenkins' P1
     window of 0.25–0.5 ms (Jenkins et al., 1974, as commonly quoted), is the first local maximum, and is
-    above P2; P2 between T_n/8 and T_n/2, within ±5 % of Jenkins' formula with the paper's
-    equivalent m_TRACK, h_TRACK and damping (the beam model gives 0.99–1.02 of it from 80
-    to 250 km/h). Increments are measured from the same run on a perfect rail, which
-    takes the sleeper-passing ripple out."""
+    above P2; P2 between T_n/8 and T_n/2 (model_comparison.joint_peaks, which notebook 09 reads
+    them with). Increments are measured from the same run on a perfect rail, which takes the
+    sleeper-passing ripple out.
+
+    Like with like: the beam model's contact P2 is 1.28–1.32 times the paper's model's own
+    contact P2 (m_NSM/M of its force into the track after the kink) — the paper's is 22–24 %
+    low; Jenkins' formula, the first peak of the force into the track damped to first order in
+    ζ, is 0.88–0.93 of the paper's model's exact one (ζ = 0.17). The beam model's contact P2 also
+    comes within ±5 % of Jenkins' formula (0.99–1.02 from 80 to 250 km/h): two different forces
+    that happen to agree on this track, not a check of either."""
     V = speed_kmh / 3.6
-    joint = interaction.dipped_joint(angle)
-    r = interaction.run(case_track, wheel, V, joint, after=1.0)
-    ref = interaction.run(case_track, wheel, V, interaction.flat(joint.end), after=1.0,
-                          time_step=r.time_step)
+    j = model_comparison.dipped_joint_forces(case_track, wheel, V, angle)
     d = model_comparison.equivalent_one_dof(case_track, wheel)
-    t = (r.s - joint.end / 2) / V
-    inc = r.contact_force - ref.contact_force
-    first = (t >= 0) & (t <= 0.5e-3)
-    p1, t_p1 = inc[first].max(), t[first][np.argmax(inc[first])]
-    rising = np.flatnonzero((inc[1:-1] >= inc[:-2]) & (inc[1:-1] > inc[2:]) & (t[1:-1] >= 0)) + 1
-    assert 0.25e-3 <= t_p1 <= 0.5e-3 and t[rising[0]] == t_p1
-    p2 = inc[(t > d.natural_period / 8) & (t <= d.natural_period / 2)].max()
-    gamma = 2 * d.damping_ratio * math.sqrt(d.h_track * (d.m_nsm + d.m_track))
-    jenkins = methods.jenkins_p2(Q, angle, V, wheel.mass, d.m_track, d.h_track, gamma) - Q
-    assert p1 > 1.1 * p2
-    assert p2 == pytest.approx(jenkins, rel=0.05)
+    p = j.beam_peaks
+    assert 0.25e-3 <= p.p1_time <= 0.5e-3 and p.first_peak_time == p.p1_time
+    jenkins = methods.jenkins_p2(Q, angle, V, wheel.mass, d.m_track, d.h_track, d.damping) - Q
+    assert j.jenkins_p2 == pytest.approx(jenkins, rel=1e-12)
+    assert p.p1 > 1.1 * p.p2
+    assert p.p2 == pytest.approx(jenkins, rel=0.05)
+    assert 1.25 < p.p2 / j.paper_contact_p2 < 1.35  # contact against contact: the paper's is 22–24 % low
+    assert j.paper_contact_p2 == pytest.approx(j.mass_ratio * j.paper_track_p2, rel=1e-6)
+    assert 0.85 < j.jenkins_p2 / j.paper_track_p2 < 0.95  # track against track: first order in ζ = 0.17
 
 
 # --- profiles --------------------------------------------------------------------------

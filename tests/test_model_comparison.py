@@ -214,3 +214,64 @@ def test_the_shipped_map_says_where_the_paper_model_holds():
     assert np.any(np.abs(data.ratio[n >= border.frequency_ratio] - 1) > 0.1)
     assert border.lowest_ratio == pytest.approx(np.nanmin(data.ratio)) and border.lowest_ratio < 0.7
     assert model_comparison.paper_model_border(tolerance=0.2).frequency_ratio < border.frequency_ratio
+
+
+# --- changing one part of the paper's model; the joint and the sleepers -----------------------------------
+
+
+def test_with_track_mass_keeps_h_and_the_damper(one_dof):
+    """Another m_TRACK, the same h_TRACK and Γ = 2ζ√(hM): T_n and ζ follow; the same mass changes nothing."""
+    same = model_comparison.with_track_mass(one_dof, one_dof.m_track)
+    np.testing.assert_allclose(same, one_dof, rtol=1e-14)
+    half = model_comparison.with_track_mass(one_dof, one_dof.m_track / 2)
+    assert (half.h_track, half.m_nsm) == (one_dof.h_track, one_dof.m_nsm)
+    assert half.damping == pytest.approx(one_dof.damping, rel=1e-14)
+    M = one_dof.m_nsm + one_dof.m_track / 2
+    assert half.natural_period == pytest.approx(2 * math.pi * math.sqrt(M / one_dof.h_track), rel=1e-14)
+    assert one_dof.damping == pytest.approx(2 * one_dof.damping_ratio * math.sqrt(
+        one_dof.h_track * (one_dof.m_nsm + one_dof.m_track)), rel=1e-14)
+    with pytest.raises(ValueError, match=r"^m_track \[kg\]"):
+        model_comparison.with_track_mass(one_dof, -1.0)
+
+
+def test_increment_ratio_takes_another_paper_model(case_track, wheel, one_dof):
+    """The paper's model passed in is the one set beside the beam model: the default is
+    equivalent_one_dof, and its peak scales the ratio exactly as it scales the paper's peak."""
+    V, lam = 300 / 3.6, 1.45
+    plain = model_comparison.increment_ratio(case_track, wheel, V, lam, 1e-3)
+    assert model_comparison.increment_ratio(case_track, wheel, V, lam, 1e-3, one_dof=one_dof) == plain
+    lighter = model_comparison.with_track_mass(one_dof, 0.75 * one_dof.m_track)
+    s = np.linspace(0.0, lam + 3.0, 20001)
+    gain = (model_comparison.one_dof_contact_force(lighter, V, lam, 1e-3, s).max()
+            / model_comparison.one_dof_contact_force(one_dof, V, lam, 1e-3, s).max())
+    ratio = model_comparison.increment_ratio(case_track, wheel, V, lam, 1e-3, one_dof=lighter)
+    assert ratio / plain == pytest.approx(gain, rel=1e-3)
+    assert round(plain, 3) == 0.726 and 0.83 < ratio < 0.85  # notebook 09's worst dip, ¾ of m_TRACK
+    with pytest.raises(TypeError, match="one_dof must be a OneDof"):
+        model_comparison.increment_ratio(case_track, wheel, V, lam, 1e-3, one_dof=(1, 2, 3))
+
+
+def test_joint_peaks_reads_the_windows_and_refuses_a_short_record():
+    t = np.linspace(-1e-3, 15e-3, 16001)
+    f = np.where(t > 0, 20e3 * np.sin(2 * np.pi * t / 1.2e-3) * np.exp(-t / 0.5e-3)
+                 + 10e3 * np.sin(np.pi * np.minimum(t, 12e-3) / 12e-3), 0.0)
+    p = model_comparison.joint_peaks(t, f, 25.7e-3)
+    inside = (t >= 0) & (t <= 0.5e-3)
+    assert p.p1 == f[inside].max() and p.p1_time == t[inside][np.argmax(f[inside])]
+    late = (t > 25.7e-3 / 8) & (t <= 25.7e-3 / 2)
+    assert p.p2 == f[late].max() and p.p2_time == pytest.approx(6e-3, abs=2e-6)
+    assert p.first_peak_time == p.p1_time and p.ringing < p.p2
+    with pytest.raises(ValueError, match=r"time \[s\] must cover the window of P2"):
+        model_comparison.joint_peaks(t[t < 3e-3], f[t < 3e-3], 25.7e-3)
+    with pytest.raises(ValueError, match=r"time \[s\] and increment \[N\] must be 1-D"):
+        model_comparison.joint_peaks(t, f[:-1], 25.7e-3)
+
+
+def test_sleeper_ripple_is_at_the_sleeper_passing_frequency(case_track, wheel):
+    """At 300 km/h the wheel on a perfect rail is shaken at V/ℓ = 139 Hz, by 1.87 kN peak to peak
+    (notebook 09); the paper's model has P = Q there."""
+    r = model_comparison.sleeper_ripple(case_track, wheel, 300 / 3.6)
+    assert r.passing_frequency == pytest.approx(300 / 3.6 / case_track.spacing)
+    assert r.strongest_frequency == pytest.approx(r.passing_frequency, rel=0.1)
+    assert round(r.peak_to_peak / 1e3, 2) == 1.87 and r.peak_to_peak == np.ptp(r.contact_force)
+    assert r.s[0] == pytest.approx(-0.6) and r.s[-1] == pytest.approx(3.0, abs=1e-3)
