@@ -95,13 +95,15 @@ def test_plotted_data_is_the_physics(dash, values):
     # the Winkler rail: k = ρ/ℓ, the paper's damping per metre, against V/c_cr
     k = t.rho_total / t.spacing
     c = 2 * one.damping_ratio * math.sqrt(one.h_track * (one.m_nsm + one.m_track)) * A / t.spacing
-    c_cr = winkler.critical_speed(t.E, t.J, t.rail_mass, k)
+    # the rail with its sleepers' mass spread along it: one track critical speed per track
+    c_cr = winkler.critical_speed(t.E, t.J, t.rail_mass + t.sleeper_mass / t.spacing, k)
+    assert c_cr == pytest.approx(t.critical_speed, rel=1e-12)
     x = model_ladder.WINKLER_SPEED_RATIO
-    rail = (t.E, t.J, t.rail_mass, k, c)
+    rail = (t.E, t.J, t.rail_mass + t.sleeper_mass / t.spacing, k, c)
     np.testing.assert_allclose(dash.winkler_under.get_ydata(),
                                winkler.deflection(0.0, x * c_cr, 1.0, *rail) / winkler.deflection(0.0, 0.0, 1.0, *rail),
                                rtol=1e-12)
-    zeta = c / (2 * math.sqrt(k * t.rail_mass))
+    zeta = c / (2 * math.sqrt(k * (t.rail_mass + t.sleeper_mass / t.spacing)))
     np.testing.assert_allclose(dash.winkler_peak.get_ydata(), winkler.dynamic_amplification(x, zeta), rtol=1e-12)
     # the Winkler rail's damping ratio is ζ_W (docs/glossary.md): ζ alone is the one-spring model's
     assert "Winkler ζ_W" in dash.readout.value and "Winkler ζ<" not in dash.readout.value
@@ -331,3 +333,30 @@ def test_a_wheel_still_flying_at_the_runs_end_runs_on_until_it_lands(dash):
         assert np.isfinite(cmp["beam"]) and cmp["landing"] > 3 * beam.dip.load
     finally:
         dash.set(**FAST, sagitta=1.0)
+
+
+def test_notebook_09_still_figures_draw_the_physics():
+    """plot_contact_loss, plot_dipped_joint and plot_sleeper_ripple draw what railnb computed,
+    line for line (notebook 09's three still figures)."""
+    t, w = model_ladder.map_track_and_wheel()
+    V = 300 / 3.6
+    run = interaction.run(t, w, V, interaction.cosine_dip(1.0, 4e-3))
+    Q = w.load
+    paper = Q + model_comparison.one_dof_contact_force(model_comparison.equivalent_one_dof(t, w), V, 1.0, 4e-3, run.s)
+    ax = model_ladder.plot_contact_loss(run, paper)
+    beam, one = ax.lines[1], ax.lines[2]
+    np.testing.assert_array_equal(beam.get_ydata(), run.contact_force / 1e3)
+    np.testing.assert_array_equal(one.get_ydata(), paper / 1e3)
+    joint = model_comparison.dipped_joint_forces(t, w, 100 / 3.6, 5e-3)
+    ax = model_ladder.plot_dipped_joint(joint)
+    lines = {line.get_label(): line for line in ax.lines}
+    np.testing.assert_array_equal(lines["beam model: contact force − its run on a perfect rail"].get_ydata(),
+                                  joint.beam / 1e3)
+    np.testing.assert_array_equal(lines["paper's model: force into the track F"].get_ydata(), joint.paper_track / 1e3)
+    assert lines["Jenkins: P2 − Q (into the track)"].get_ydata()[0] == joint.jenkins_p2 / 1e3
+    assert lines["P1 − Q: the beam model's first peak"].get_xdata()[0] == 1e3 * joint.beam_peaks.p1_time
+    ripples = {kmh: model_comparison.sleeper_ripple(t, w, kmh / 3.6) for kmh in (90.0, 300.0)}
+    ax = model_ladder.plot_sleeper_ripple(ripples, Q)
+    for line, r in zip(ax.lines, ripples.values()):
+        np.testing.assert_array_equal(line.get_ydata(), r.contact_force / 1e3)
+    assert (ax.lines[2].get_ydata() == Q / 1e3).all()

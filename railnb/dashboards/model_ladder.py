@@ -11,11 +11,12 @@ sliders, and the speed and dip of the defect sliders:
    that the share Ā·(Q + F) on the sleeper under the wheel (Eq. 2). Closed form: redrawn on
    every slider move.
 2. **a constant load moving on an infinite rail on a Winkler foundation**
-   (:mod:`railnb.winkler`; k = ρ_total/ℓ, the rail's own mass, the same damping per metre
-   of rail as the paper's model has under the wheel, c = Γ·Ā/ℓ): the rail's deflection
-   under the load and its largest deflection, over the static one, against V/c_cr — c_cr
-   the **track critical speed** of the beam on its foundation, not the defect resonance
-   speed. Closed form: live.
+   (:mod:`railnb.winkler`; k = ρ_total/ℓ, the rail with its sleepers' mass spread along it,
+   m₀ = m_r + m_s/ℓ, the same damping per metre of rail as the paper's model has under the
+   wheel, c = Γ·Ā/ℓ): the rail's deflection under the load and its largest deflection, over
+   the static one, against V/c_cr — c_cr the **track critical speed** of the beam on its
+   foundation (:attr:`railnb.interaction.DiscreteTrack.critical_speed`), not the defect
+   resonance speed. Closed form: live.
 3. **the wheel on a rail on discrete sleepers with Hertz contact** (:mod:`railnb.interaction`,
    the track of :meth:`~railnb.interaction.DiscreteTrack.from_case`): its contact force,
    exactly 0 while the wheel is in the air, and the force on the rail seat of the sleeper
@@ -93,6 +94,9 @@ __all__ = [
     "read_increment_map",
     "trusted_wavelengths",
     "plot_increment_map",
+    "plot_contact_loss",
+    "plot_dipped_joint",
+    "plot_sleeper_ripple",
 ]
 
 #: Seconds without a slider move after which the sliders count as released. [s]
@@ -332,13 +336,12 @@ class ModelLadderDashboard(Dashboard):
         P = model_comparison.one_dof_contact_force(one, V, lam, alpha, s)
         F = model_comparison.one_dof_track_force(one, V, lam, alpha, s)
         reaction = float(track.static_reaction_ratio(t.E, t.J, t.rho_total, t.spacing))  # Ā, Eq. (2)
-        M = one.m_nsm + one.m_track
-        gamma = 2 * one.damping_ratio * math.sqrt(one.h_track * M)  # Γ of the paper's model
         k = t.rho_total / t.spacing  # Winkler modulus per metre of rail
-        c = gamma * reaction / t.spacing  # the same damping per metre of rail: c_eq = Γ·Ā per seat
-        c_cr = float(winkler.critical_speed(t.E, t.J, t.rail_mass, k))
-        zeta_w = c / (2 * math.sqrt(k * t.rail_mass))
-        rail = (t.E, t.J, t.rail_mass, k, c)
+        c = one.damping * reaction / t.spacing  # the same damping per metre of rail: c_eq = Γ·Ā per seat
+        m = t.smeared_mass  # the rail and its sleepers per metre, m₀: the track critical speed's mass
+        c_cr = t.critical_speed
+        zeta_w = c / (2 * math.sqrt(k * m))
+        rail = (t.E, t.J, m, k, c)
         w_static = winkler.deflection(0.0, 0.0, 1.0, *rail)
         under, peak = self._winkler(zeta_w, lambda: (  # the curves over V/c_cr depend on ζ_W alone
             winkler.deflection(0.0, WINKLER_SPEED_RATIO * c_cr, 1.0, *rail) / w_static,
@@ -794,3 +797,102 @@ def plot_increment_map(data, ax=None, *, tolerance=0.1, h_track=None, m_nsm=None
     if h_track is not None or marker is not None:
         ax.legend(loc="upper right", fontsize="x-small")
     return ax
+
+
+# ------------------------------------------------------------------------------------------
+# Still figures of notebook 09: what the paper's model cannot show
+# ------------------------------------------------------------------------------------------
+
+
+def _axes(ax, figsize):
+    if ax is None:
+        from matplotlib.figure import Figure
+
+        ax = Figure(figsize=figsize).subplots()  # a still picture: no live canvas
+    return ax
+
+
+def plot_contact_loss(run, paper_contact, ax=None, *, xlim=(-0.5, 3.0)):
+    """The beam model's contact force where its wheel flies, beside the paper's Q + P.
+
+    Parameters
+    ----------
+    run : railnb.interaction.RunResult
+        The beam model over the dip (its flights shaded).
+    paper_contact : array_like
+        The paper's model's total contact force Q + P at ``run.s``. [N]
+    ax : matplotlib.axes.Axes, optional
+        Where to draw; by default a new figure's.
+    xlim : (float, float), optional
+        The wheel positions shown. [m]
+
+    Returns the Matplotlib axes.
+    """
+    ax = _axes(ax, (7.6, 3.1))
+    ax.axhline(0.0, color="0.6", lw=0.8)
+    ax.fill_between(run.s, 0, 1, where=run.lost_contact, color=_FLIGHT, transform=ax.get_xaxis_transform(),
+                    label="beam: wheel in the air")
+    ax.plot(run.s, run.contact_force / 1e3, color="C3", label="beam model: contact force")
+    ax.plot(run.s, np.asarray(paper_contact) / 1e3, color="C0", label="paper's model: Q + P")
+    ax.set_xlim(*xlim)
+    ax.set_xlabel("wheel position x from the dip's start [m]")
+    ax.set_ylabel("contact force [kN]")
+    ax.legend(fontsize="x-small", loc="upper right")
+    return ax
+
+
+def plot_dipped_joint(joint, ax=None, *, xlim=(-5.0, 40.0)):
+    """Both models after a dipped joint's kink (:func:`railnb.model_comparison.dipped_joint_forces`).
+
+    The beam model's contact-force increment with its P1 marked and the window where P2 is
+    sought; the paper's model's contact force and force into the track; Jenkins' P2 − Q, a
+    force into the track, beside the latter.
+
+    Returns the Matplotlib axes.
+    """
+    ax = _axes(ax, (7.6, 3.3))
+    ms = 1e3
+    p = joint.beam_peaks
+    ax.axvspan(ms * joint.natural_period / 8, ms * joint.natural_period / 2, color="0.93", zorder=0,
+               label="where P2 is sought: T_n/8 to T_n/2")
+    ax.plot(ms * joint.time, joint.beam / 1e3, color="C3", label="beam model: contact force − its run on a perfect rail")
+    ax.plot(ms * p.p1_time, p.p1 / 1e3, "v", color="k", label="P1 − Q: the beam model's first peak")
+    after = joint.paper_time > 0  # the paper's contact force takes the kink as an impulse: not drawn
+    ax.plot(ms * joint.paper_time[after], joint.paper_contact[after] / 1e3, color="C0",
+            label="paper's model: contact force P")
+    ax.plot(ms * joint.paper_time, joint.paper_track / 1e3, "--", color="C0",
+            label="paper's model: force into the track F")
+    ax.axhline(joint.jenkins_p2 / 1e3, color="C2", ls=":", lw=1.6, label="Jenkins: P2 − Q (into the track)")
+    ax.set_xlim(*xlim)
+    ax.set_xlabel("time since the wheel passed the kink [ms]")
+    ax.set_ylabel("force increment [kN]")
+    ax.legend(fontsize="x-small", loc="upper right")
+    return ax
+
+
+def plot_sleeper_ripple(ripples, load, ax=None):
+    """The beam model's contact force on a perfect rail at several speeds, beside the paper's Q.
+
+    Parameters
+    ----------
+    ripples : dict
+        {speed [km/h]: :class:`railnb.model_comparison.SleeperRipple`}.
+    load : float
+        Q, the paper's model's contact force on a perfect rail. [N]
+    ax : matplotlib.axes.Axes, optional
+
+    Returns the Matplotlib axes.
+    """
+    ax = _axes(ax, (7.6, 2.9))
+    ripple = None
+    for (kmh, ripple), colour in zip(ripples.items(), ("C1", "C3", "C4", "C5")):
+        ax.plot(ripple.s, ripple.contact_force / 1e3, color=colour, label=f"beam model, {kmh:.0f} km/h")
+    if ripple is not None:
+        ax.plot(ripple.s, np.full(ripple.s.shape, load / 1e3), color="C0", lw=2, label="paper's model: Q")
+        for x in ripple.sleepers:
+            ax.axvline(x, color="0.85", lw=0.8, zorder=0)
+    ax.set_xlabel("wheel position x [m] (grey: sleepers)")
+    ax.set_ylabel("contact force [kN]")
+    ax.legend(fontsize="x-small", loc="lower right")
+    return ax
+
