@@ -75,6 +75,7 @@ __all__ = [
     "fast_peak_response",
     "track_properties",
     "force_per_sagitta",
+    "passage_force_per_sagitta",
     "force_ratio",
     "total_wheel_load",
     "sleeper_reaction",
@@ -115,7 +116,8 @@ class TotalLoad(NamedTuple):
     static: object
     #: Semi-static increment in a curve, Q_I. [N]
     semi_static: object
-    #: Dynamic increment on the defect of the force named by ``force``. [N]
+    #: Dynamic increment of the force named by ``force``: its largest over the passage, on the
+    #: defect or in the ringing after it. [N]
     dynamic: object
     #: Their sum. [N]
     total: object
@@ -420,6 +422,51 @@ def force_per_sagitta(speed, wavelength, h, m_nsm, m_track, force="contact", *, 
     return as_output(scale * np.asarray(peak))
 
 
+def passage_force_per_sagitta(speed, wavelength, h, m_nsm, m_track, force="contact", damping_ratio=0.0):
+    """The largest increment of a force over the whole passage per unit sagitta: on the defect or after it.
+
+    .. math:: \\frac{\\Delta_{max}}{\\alpha} = m_{NSM}\\,\\omega_n^2 \\max_{\\mu \\ge 0} \\frac{P}{F_0}
+              \\ \\text{or}\\ \\max_{\\mu \\ge 0} \\frac{F}{F_0}
+
+    (:func:`railnb.shock_spectrum.force_spectrum`, ``overall_max``; F₀ = α m_NSM ω_n²): what
+    :func:`force_per_sagitta` gives on the defect alone, and the ringing after it besides.
+
+    Parameters
+    ----------
+    speed, wavelength : array_like
+        V and λ. [m/s], [m]
+    h, m_nsm, m_track : array_like
+        As in :func:`resonance_speed`. [N/m], [kg], [kg]
+    force : {"contact", "track"}, optional
+        The wheel–rail contact force P (default) or the force into the track F. [-]
+    damping_ratio : array_like, optional
+        ζ in [0, 1); 0, the paper's, by default. [-]
+
+    Returns
+    -------
+    float or ndarray
+        Δ_max/α; multiply by 1e-3 for newtons per mm of sagitta. [N/m]
+
+    Examples
+    --------
+    The case study at 300 km/h over 1.5 m: the contact force's 47.7 kN per mm on the defect,
+    66.6 kN over the passage:
+
+    >>> c = CASE_STUDY
+    >>> track = (c.h_track, c.m_nsm, c.m_track)
+    >>> round(force_per_sagitta(300 / 3.6, 1.5, *track) * 1e-6, 1), round(passage_force_per_sagitta(300 / 3.6, 1.5, *track) * 1e-6, 1)
+    (47.7, 66.6)
+    """
+    if force not in FORCES:
+        raise ValueError(
+            f"force must be 'contact' (the wheel–rail contact force) or 'track' (the force into "
+            f"the track, h_TRACK·z); got {force!r}."
+        )
+    n, scale, r = _n_and_scale(speed, wavelength, h, m_nsm, m_track)
+    top = np.asarray(shock_spectrum.force_spectrum(n, damping_ratio, r, force).overall_max)
+    return as_output(scale * top)
+
+
 def force_ratio(speed, wavelength, sagitta, Q, h, m_nsm, m_track, force="contact", *, fast=False):
     """The largest increment of a force on the defect relative to the static wheel load.
 
@@ -480,13 +527,19 @@ def total_wheel_load(
     gauge=ILLUSTRATIVE_CURVE["gauge"],
     *,
     force="contact",
-    fast=False,
+    damping_ratio=0.0,
 ):
-    """The largest load on the defect: static + semi-static + dynamic increment of a force.
+    """The largest load of the passage: static + semi-static + the largest dynamic increment of a force.
 
     .. math:: Q_{total} = Q + Q_I + \\Delta, \\qquad
               Q_I = \\frac{2 I h_{CG}}{e^2} Q, \\qquad
-              \\Delta = P_{max}\\ (\\text{contact})\\ \\text{or}\\ F_{max}\\ (\\text{track})
+              \\Delta = \\alpha\\, m_{NSM}\\,\\omega_n^2 \\max_{\\mu \\ge 0} \\frac{P}{F_0}\\ (\\text{contact})
+              \\ \\text{or}\\ \\max_{\\mu \\ge 0} \\frac{F}{F_0}\\ (\\text{track})
+
+    with F₀ = α m_NSM ω_n² and the largest P/F₀ or F/F₀ over the whole passage — on the
+    defect and in the ringing after it (:func:`railnb.shock_spectrum.force_spectrum`,
+    ``overall_max``): the one definition of the largest dynamic load railnb uses, the one
+    :func:`railnb.assessment.assess` judges against a limit.
 
     Parameters
     ----------
@@ -506,8 +559,8 @@ def total_wheel_load(
     force : {"contact", "track"}, optional
         The wheel–rail contact force (default: the wheel load) or the force into the track
         (the load on rail seat and sleeper, :func:`sleeper_reaction`).
-    fast : bool, optional
-        As in :func:`force_per_sagitta`.
+    damping_ratio : array_like, optional
+        ζ in [0, 1) of the track under the wheel; 0, the paper's, by default. [-]
 
     Returns
     -------
@@ -517,26 +570,30 @@ def total_wheel_load(
 
     Notes
     -----
-    The parts are added as the paper adds them (linear superposition on the outer
-    wheel of a curve). The dynamic part is the peak on the defect, undamped; after the
-    defect the free vibration can ring higher (:func:`railnb.shock_spectrum.force_spectrum`).
+    The parts are added as the paper adds them (linear superposition), on the **outer**
+    wheel of a curve (+Q_I): the wheel that carries the larger load. The inner wheel
+    carries Q − Q_I and is the one that lifts off first (:func:`contact_loss_sagitta` with
+    ``semi_static_load=-Q_I``). The largest increment on the defect alone, the paper's,
+    is :func:`force_per_sagitta`; after a short or fast dip the ringing goes higher: at
+    300 km/h over a 1.5 m dip the contact force's 47.7 kN per mm on the defect is 28 %
+    below the passage's 66.6 kN.
 
     Examples
     --------
     The case study at 300 km/h over a 1 mm, 1.5 m defect in the illustrative curve: the
-    track carries 87.8 kN more, the wheel presses 47.7 kN harder on the rail:
+    track carries 95.0 kN more, the wheel presses 66.6 kN harder on the rail:
 
     >>> c = CASE_STUDY
     >>> args = (300 / 3.6, 1.5, 1e-3, c.Q, c.h_track, c.m_nsm, c.m_track)
     >>> t = total_wheel_load(*args, cant_deficiency=0.1, force="track")
     >>> [round(v / 1e3, 1) for v in t[:4]], t.force
-    ([112.5, 18.0, 87.8, 218.3], 'track')
+    ([112.5, 18.0, 95.0, 225.5], 'track')
     >>> round(total_wheel_load(*args, cant_deficiency=0.1).dynamic / 1e3, 1)
-    47.7
+    66.6
     """
     Q = check("Q", Q, "N", 0.0, low_open=True)
     alpha = check("sagitta", sagitta, "m", 0.0)
-    per = np.asarray(force_per_sagitta(speed, wavelength, h, m_nsm, m_track, force, fast=fast))
+    per = np.asarray(passage_force_per_sagitta(speed, wavelength, h, m_nsm, m_track, force, damping_ratio))
     semi = np.asarray(loads.semi_static_load(Q, cant_deficiency, h_cg, gauge))
     dyn = alpha * per
     static, semi, dyn = np.broadcast_arrays(Q, semi, dyn)

@@ -4,7 +4,7 @@ import matplotlib.pyplot
 import numpy as np
 import pytest
 
-from railnb import design, export, units, winkler
+from railnb import design, export, loads, units, winkler
 from railnb.dashboards.design_map import CONTACT_SPEEDS_KMH, DesignMapDashboard
 from railnb.presets import CASE_STUDY, LAYER_NAMES
 
@@ -58,7 +58,7 @@ def test_map_line_marker_and_loads_are_the_physics(dash, values):
 
     parts = design.total_wheel_load(dash.load_speed_kmh / 3.6, v["wavelength"], alpha, Q,
                                     trk.h, v["m_nsm"] * 1e3, trk.m_track,
-                                    cant_deficiency=v["cant_deficiency"] * 1e-3, force="track", fast=True)
+                                    cant_deficiency=v["cant_deficiency"] * 1e-3, force="track")
     np.testing.assert_allclose(dash.total_line.get_ydata(), parts.total / 1e3, rtol=1e-12)
     np.testing.assert_allclose(dash.sleeper_line.get_ydata(),
                                trk.reaction_ratio * parts.total / 1e3, rtol=1e-12)
@@ -111,16 +111,40 @@ def test_export_table(dash, tmp_path):
 
 
 def test_lift_off_warning_follows_the_contact_force_not_the_peak(dash):
-    """The wheel lifts off where the contact force reaches −Q (on the dip or after it), which
-    the dashboard warns of; a large positive increment alone is no lift-off."""
-    dash.set(speed=300.0, wavelength=1.5, sagitta=1.0, Q=112.5, m_nsm=1.0, m0=CASE_STUDY.m0,
+    """The wheel lifts off where its contact force reaches 0 (on the dip or after it), which the
+    dashboard warns of; a large positive increment alone is no lift-off. In the curve of the cant
+    deficiency slider it is the inner wheel, Q − Q_I + P: at the default I = 100 mm, 300 km/h and
+    λ = 1.5 m from 1.42 mm, against 1.69 mm on the straight (notebook 07)."""
+    dash.set(speed=300.0, wavelength=1.5, sagitta=1.0, Q=112.5, m_nsm=1.0, m0=CASE_STUDY.m0, cant_deficiency=100.0,
              **{name: units.n_per_m_to_kn_per_mm(x) for name, x in zip(LAYER_NAMES, CASE_STUDY.layers)})
-    lift = design.contact_loss_sagitta(300 / 3.6, 1.5, 112.5e3, CASE_STUDY.h_track, 1000.0, CASE_STUDY.m_track)
-    assert 1.0e-3 < lift < 2.0e-3  # 1.69 mm
-    assert "lifts off" not in dash.message.value
+    track_ = (CASE_STUDY.h_track, 1000.0, CASE_STUDY.m_track)
+    lift = design.contact_loss_sagitta(300 / 3.6, 1.5, 112.5e3, *track_)
+    assert 1.0e-3 < lift < 2.0e-3  # 1.69 mm on the straight
+    q_i = loads.semi_static_load(112.5e3, 0.1, 1.8, 1.5)
+    inner = design.contact_loss_sagitta(300 / 3.6, 1.5, 112.5e3, *track_, semi_static_load=-q_i)
+    assert dash.lift_off_sagitta() == pytest.approx(inner, rel=1e-9) and round(inner * 1e3, 2) == 1.42
+    assert inner == pytest.approx(lift * (112.5e3 - q_i) / 112.5e3, rel=1e-12)  # linear in the wheel's load
+    assert "lifts off" not in dash.message.value and "inner wheel (Q − Q_I) lifts off" in dash.readout.value
+    dash.set(sagitta=1.5)  # between the two: the inner wheel lifts, the straight's would not
+    assert "inner wheel lifts off" in dash.message.value and "1.4 mm" in dash.message.value
     dash.set(sagitta=2.0)
+    assert "lifts off" in dash.message.value and "1.4 mm" in dash.message.value
+    dash.set(cant_deficiency=0.0)  # on the straight both wheels carry Q
     assert "lifts off" in dash.message.value and "1.7 mm" in dash.message.value
-    dash.set(sagitta=1.0)
+    dash.set(sagitta=1.0, cant_deficiency=100.0)
+
+
+def test_loads_are_the_passages_largest_on_the_outer_wheel(dash):
+    """The load curves are design.total_wheel_load's: the largest of the passage, 28 % above the dip's
+    own peak for the contact force at 300 km/h over 1.5 m; the read-out gives both."""
+    dash.set(speed=300.0, wavelength=1.5, sagitta=1.0, Q=112.5, m_nsm=1.0, m0=CASE_STUDY.m0, cant_deficiency=100.0,
+             **{name: units.n_per_m_to_kn_per_mm(x) for name, x in zip(LAYER_NAMES, CASE_STUDY.layers)})
+    ts = dash.track()
+    on_dip = float(dash.ratio_at(ts, "contact")) * 112.5e3
+    passage = design.total_wheel_load(300 / 3.6, 1.5, 1e-3, 112.5e3, ts.h, ts.m_nsm, ts.m_track,
+                                      cant_deficiency=0.1).dynamic
+    assert round(1 - on_dip / passage, 2) == 0.28
+    assert "on the dip (the map) / over the passage" in dash.readout.value and "outer wheel" in dash.readout.value
 
 
 @pytest.mark.parametrize("cells", [400, 1000])

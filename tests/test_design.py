@@ -130,17 +130,33 @@ def test_force_ratio_case_study_near_conclusion():
 
 
 def test_total_load_parts():
+    """The dynamic part is the largest increment over the whole passage — the dip and the ringing
+    after it, sampled densely here with railnb.defect (an independent search) — never less than
+    the peak on the dip alone (railnb.dynamics), and 28 % above it for the contact force at
+    300 km/h over 1.5 m (notebook 07: one definition with notebook 10's)."""
     V = np.linspace(50, 400, 8) / 3.6
     t = design.total_wheel_load(V, 1.5, 2e-3, C.Q, *CASE, cant_deficiency=0.08, force="track")
     assert t.force == "track"
     np.testing.assert_array_equal(t.static, C.Q)
     assert t.semi_static[0] == pytest.approx(loads.semi_static_load(C.Q, 0.08, 1.8, 1.5))
-    np.testing.assert_allclose(t.dynamic, dynamics.peak_track_force_increment(V, 1.5, 2e-3, *CASE))
     np.testing.assert_allclose(t.total, t.static + t.semi_static + t.dynamic)
     contact = design.total_wheel_load(V, 1.5, 2e-3, C.Q, *CASE, cant_deficiency=0.08)
     assert contact.force == "contact"
-    np.testing.assert_allclose(contact.dynamic, dynamics.peak_contact_force_increment(V, 1.5, 2e-3, *CASE))
-    # Straight track: no semi-static part.
+    M = C.m_nsm + C.m_track
+    mu = np.linspace(0.0, 8.0, 400001)
+    for i, v in enumerate(V):
+        n = 1.5 / (v * C.natural_period)
+        F0 = 2e-3 * C.h_track * C.m_nsm / M
+        assert t.dynamic[i] == pytest.approx(F0 * defect.track_force(mu, n, 0.0).max(), rel=1e-6)
+        assert contact.dynamic[i] == pytest.approx(F0 * defect.contact_force(mu, n, C.m_nsm / M, 0.0).max(), rel=1e-6)
+    on_dip = dynamics.peak_track_force_increment(V, 1.5, 2e-3, *CASE)
+    assert np.all(t.dynamic >= on_dip * (1 - 1e-9))
+    assert np.all(contact.dynamic >= dynamics.peak_contact_force_increment(V, 1.5, 2e-3, *CASE) * (1 - 1e-9))
+    at_300 = (300 / 3.6, 1.5, 1e-3, C.Q, *CASE)
+    dip_only = dynamics.peak_contact_force_increment(300 / 3.6, 1.5, 1e-3, *CASE)
+    assert round(1 - dip_only / design.total_wheel_load(*at_300).dynamic, 2) == 0.28
+    # damped, the passage's largest is smaller; straight track: no semi-static part
+    assert design.total_wheel_load(*at_300, damping_ratio=0.1).dynamic < design.total_wheel_load(*at_300).dynamic
     assert design.total_wheel_load(80.0, 1.5, 1e-3, C.Q, *CASE).semi_static == 0.0
 
 

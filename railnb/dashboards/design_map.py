@@ -11,6 +11,11 @@ below 1e-5 in ŷ, i.e. below 1e-5·α h_TRACK (m_NSM/M)/Q in F_max/Q). The **whe
 contact force** depends on the mass ratio as well; it is drawn against speed at the chosen
 λ (exact, on :data:`CONTACT_SPEEDS_KMH`) and read out at the marker, with the sagitta at
 which the wheel would lift off (:func:`railnb.design.contact_loss_sagitta`).
+
+The loads against speed are the largest of the passage, on the defect or in the ringing after
+it (:func:`railnb.design.total_wheel_load`, as notebook 10's verdict), on the **outer** wheel of
+the curve the cant deficiency slider sets (Q + Q_I); the wheel that lifts off first is the
+**inner** one, Q − Q_I, and the lift-off sagitta and its warning are that wheel's.
 """
 
 from __future__ import annotations
@@ -19,7 +24,7 @@ import matplotlib
 import matplotlib.colors as mcolors
 import numpy as np
 
-from .. import design, units, winkler
+from .. import design, loads, units, winkler
 from ..presets import CASE_STUDY
 from ._base import Dashboard, Memo, slider
 from ._controls import defect_sliders, fmt, layer_sliders, mass_sliders, track_state, wheel_load_slider
@@ -76,7 +81,8 @@ class DesignMapDashboard(Dashboard):
     deficiency I slider, h_CG = 1.8 m, e = 1.5 m, illustrative), the force into the track
     F_max; dashed, the sleeper reaction Ā·(Q + Q_I + F_max); and, red, the wheel–rail
     contact force Q + Q_I + P_max, which differs from the track's load by the force that
-    accelerates the track mass.
+    accelerates the track mass — each the largest of the passage, on the outer wheel of
+    the curve. The lift-off sagitta is the inner wheel's (Q − Q_I).
 
     The track follows the layer sliders (Eq. 3 → ρ_total → h_TRACK, m_TRACK by
     Eq. 8 with the case study's rail and m₀), m_NSM and the wheel load Q.
@@ -92,7 +98,9 @@ class DesignMapDashboard(Dashboard):
         self.wavelength = np.linspace(*MAP_WAVELENGTH, self.cells)
         # λ/V on the grid, rows = λ (imshow's y), columns = V. [s]
         self._ratio = self.wavelength[:, None] / units.kmh_to_ms(self.speed_kmh)[None, :]
-        self.load_speed_kmh = np.linspace(*MAP_SPEED_KMH, 400)
+        # the load curves' speeds: each point a search of the whole passage (the ringing after the
+        # dip too), so 201 of them, 1.75 km/h apart
+        self.load_speed_kmh = np.linspace(*MAP_SPEED_KMH, 201)
         self.controls = {
             **defect_sliders(),
             "cant_deficiency": slider("cant deficiency I [mm]", 1e3 * design.ILLUSTRATIVE_CURVE[
@@ -103,7 +111,7 @@ class DesignMapDashboard(Dashboard):
         }
         # The map and the load curves, by what they depend on: the speed moves neither, the
         # wavelength and the cant deficiency not the map.
-        self._maps, self._loads = Memo(size=4), Memo(size=4)
+        self._maps, self._loads, self._per_sagitta = Memo(size=4), Memo(size=4), Memo(size=8)
         super().__init__()
 
     # -- figure -------------------------------------------------------------------------
@@ -145,12 +153,12 @@ class DesignMapDashboard(Dashboard):
         self.semi_fill = la.fill_between(x, zero, zero, color="C0", alpha=0.8,
                                          label="semi-static Q_I")
         self.dynamic_fill = la.fill_between(x, zero, zero, color="C1", alpha=0.85,
-                                            label="force into the track F_max")
-        (self.total_line,) = la.plot(x, zero, color="k", lw=1.2, label="load on the track")
+                                            label="force into the track F_max (passage)")
+        (self.total_line,) = la.plot(x, zero, color="k", lw=1.2, label="load on the track (outer wheel)")
         (self.sleeper_line,) = la.plot(x, zero, "--", color="k", lw=1.2,
                                        label="sleeper reaction Ā·(Q + Q_I + F_max)")
         (self.contact_line,) = la.plot(CONTACT_SPEEDS_KMH, 0 * CONTACT_SPEEDS_KMH, color="C3", lw=1.8,
-                                       label="wheel–rail contact Q + Q_I + P_max")
+                                       label="wheel–rail contact Q + Q_I + P_max (outer wheel)")
         self.speed_line = la.axvline(0.0, color="c", lw=1.5)
         la.set_xlim(*MAP_SPEED_KMH)
         la.set_xlabel("speed V [km/h]")
@@ -176,16 +184,21 @@ class DesignMapDashboard(Dashboard):
         return scale * design.fast_peak_response(n)
 
     def total_load(self, ts=None, force="track"):
-        """The load parts against :attr:`load_speed_kmh` (force="track", fast table) or
-        :data:`CONTACT_SPEEDS_KMH` (force="contact") at the chosen λ. [N]"""
+        """The load parts on the outer wheel, the largest of the passage
+        (:func:`railnb.design.total_wheel_load`), against :attr:`load_speed_kmh`
+        (force="track") or :data:`CONTACT_SPEEDS_KMH` (force="contact") at the chosen λ. [N]"""
         ts = ts or self.track()
         v = self.values()
         speeds = self.load_speed_kmh if force == "track" else CONTACT_SPEEDS_KMH
-        return design.total_wheel_load(
-            units.kmh_to_ms(speeds), v["wavelength"], units.mm_to_m(v["sagitta"]),
-            units.kn_to_n(v["Q"]), ts.h, ts.m_nsm, ts.m_track,
-            cant_deficiency=units.mm_to_m(v["cant_deficiency"]), force=force, fast=force == "track",
-        )
+        # total_wheel_load's sum, with its one costly part, the passage's peaks per sagitta, kept by
+        # the track and λ: the sagitta, Q and I only scale and shift it (the tests hold the two equal)
+        per = self._per_sagitta((ts, v["wavelength"], force), lambda: design.passage_force_per_sagitta(
+            units.kmh_to_ms(speeds), v["wavelength"], ts.h, ts.m_nsm, ts.m_track, force))
+        Q = units.kn_to_n(v["Q"])
+        semi = loads.semi_static_load(Q, units.mm_to_m(v["cant_deficiency"]), design.ILLUSTRATIVE_CURVE["h_cg"],
+                                      design.ILLUSTRATIVE_CURVE["gauge"])
+        static, semi, dyn = np.broadcast_arrays(Q, semi, units.mm_to_m(v["sagitta"]) * per)
+        return design.TotalLoad(static, semi, dyn, static + semi + dyn, force)
 
     def _coloured_map(self, ts):
         """F_max/Q on the map [%] and its pixels (RGBA bytes)."""
@@ -218,6 +231,25 @@ class DesignMapDashboard(Dashboard):
         if m0 <= 0.0:
             return np.inf
         return float(winkler.critical_speed(self.case.E, self.case.J, m0, ts.rho / self.case.spacing))
+
+    def ratio_at(self, ts, force):
+        """F_max/Q or P_max/Q on the dip at the marker (:func:`railnb.design.force_ratio`), the map's
+        quantity. [-]"""
+        v = self.values()
+        return design.force_ratio(units.kmh_to_ms(v["speed"]), v["wavelength"], units.mm_to_m(v["sagitta"]),
+                                  units.kn_to_n(v["Q"]), ts.h, ts.m_nsm, ts.m_track, force)
+
+    def lift_off_sagitta(self, ts=None):
+        """The sagitta from which the **inner** wheel of the curve, Q − Q_I, lifts off at the marker
+        (:func:`railnb.design.contact_loss_sagitta` with ``semi_static_load=-Q_I``); on the
+        straight (I = 0) both wheels' Q. [m]"""
+        ts = ts or self.track()
+        v = self.values()
+        Q = units.kn_to_n(v["Q"])
+        q_i = float(loads.semi_static_load(Q, units.mm_to_m(v["cant_deficiency"]), design.ILLUSTRATIVE_CURVE["h_cg"],
+                                           design.ILLUSTRATIVE_CURVE["gauge"]))
+        return float(design.contact_loss_sagitta(units.kmh_to_ms(v["speed"]), v["wavelength"], Q, ts.h, ts.m_nsm,
+                                                 ts.m_track, semi_static_load=-q_i))
 
     def reaction_ratio(self, ts):
         return ts.rho / ts.h  # Ā = ρ/h_TRACK (Eq. 2 and 8)
@@ -257,16 +289,17 @@ class DesignMapDashboard(Dashboard):
                                         cant_deficiency=cant, force="track")
         at_contact = design.total_wheel_load(V, v["wavelength"], alpha, Q, ts.h, ts.m_nsm, ts.m_track,
                                              cant_deficiency=cant, force="contact")
-        lift = design.contact_loss_sagitta(V, v["wavelength"], Q, ts.h, ts.m_nsm, ts.m_track)
+        lift = self.lift_off_sagitta(ts)
         at_vstar = units.ms_to_kmh(design.resonance_speed(v["wavelength"], ts.h, ts.m_nsm, ts.m_track))
         lam_star = design.worst_wavelength(V, ts.h, ts.m_nsm, ts.m_track)
         c_cr = self.critical_speed(ts)
         beam = float(winkler.dynamic_amplification(min(V / c_cr, 0.999), 0.0)) if np.isfinite(c_cr) else 1.0
         if alpha >= lift:
-            self.warn(f"The wheel lifts off the rail: at this speed and wavelength the contact force "
-                      f"reaches −Q (on the straight) from a sagitta of {units.m_to_mm(lift):.2g} mm on, "
-                      "on the dip or in the ringing after it; the linear model (Eq. 5) cannot follow "
-                      "the wheel in the air (see the beam model with Hertz contact, notebook 09).")
+            self.warn(f"The inner wheel lifts off the rail: at this speed and wavelength its contact force "
+                      f"Q − Q_I + P reaches 0 (Q_I = {point.semi_static / 1e3:.3g} kN at I = "
+                      f"{v['cant_deficiency']:.0f} mm) from a sagitta of {units.m_to_mm(lift):.2g} mm on, on the dip "
+                      "or in the ringing after it; the linear model (Eq. 5) cannot follow the wheel in the air "
+                      "(see the beam model with Hertz contact, notebook 09).")
         elif beam > 1.05:
             self.warn(f"V is {100 * V / c_cr:.0f} % of the track critical speed c_cr = "
                       f"{units.ms_to_kmh(c_cr):.0f} km/h of this soft, heavy track: the moving load alone "
@@ -279,14 +312,16 @@ class DesignMapDashboard(Dashboard):
             self.warn("")
         self.show_readout([
             ("n = λ/(V T_n)", fmt(n, "", 5)),
-            ("force into the track F_max/Q", fmt(100 * point.dynamic / Q, "%")),
-            ("contact force P_max/Q", fmt(100 * at_contact.dynamic / Q, "%")),
+            ("force into the track F_max/Q: on the dip (the map) / over the passage",
+             f"{fmt(100 * float(self.ratio_at(ts, 'track')), '%')} / {fmt(100 * point.dynamic / Q, '%')}"),
+            ("contact force P_max/Q: on the dip / over the passage",
+             f"{fmt(100 * float(self.ratio_at(ts, 'contact')), '%')} / {fmt(100 * at_contact.dynamic / Q, '%')}"),
             ("defect resonance speed V* (this λ)", fmt(at_vstar, "km/h")),
             ("track critical speed c_cr (beam, m₀)", fmt(units.ms_to_kmh(self.critical_speed(ts)), "km/h")),
             ("worst wavelength λ* (this V)", fmt(lam_star, "m")),
-            ("wheel lifts off from a sagitta of", fmt(units.m_to_mm(lift), "mm")),
-            ("load on the track Q + Q_I + F_max", fmt(point.total / 1e3, "kN")),
-            ("contact force Q + Q_I + P_max", fmt(at_contact.total / 1e3, "kN")),
+            ("inner wheel (Q − Q_I) lifts off from a sagitta of", fmt(units.m_to_mm(lift), "mm")),
+            ("outer wheel: load on the track Q + Q_I + F_max", fmt(point.total / 1e3, "kN")),
+            ("outer wheel: contact force Q + Q_I + P_max", fmt(at_contact.total / 1e3, "kN")),
             ("sleeper reaction Ā·(Q + Q_I + F_max)", fmt(design.sleeper_reaction(point.total, A) / 1e3, "kN")),
             ("T_n", fmt(ts.natural_period * 1e3, "ms")),
             ("h_TRACK", fmt(units.n_per_m_to_kn_per_mm(ts.h), "kN/mm")),
