@@ -1,5 +1,6 @@
 """The repository keeps its promises: README's commands are the ones CI runs, its examples run."""
 
+import ast
 import doctest
 import json
 import re
@@ -46,6 +47,44 @@ def test_notebooks_are_committed_without_outputs_and_keep_their_kernel():
             if cell["cell_type"] == "code":
                 assert not cell.get("outputs"), f"{path.name} has stored outputs"
                 assert cell.get("execution_count") is None, f"{path.name} has execution counts"
+
+
+#: The first line of a hidden code cell says which of the three it is (notebooks/00_map.ipynb,
+#: "How the notebooks check themselves").
+HIDDEN_KINDS = ("# Guard:", "# Answer", "# Solution")
+
+
+def _asserts(source):
+    """Does a cell's code assert (an assert statement, or a call of numpy.testing's assert_*)?"""
+    code = "\n".join("pass" if line.lstrip().startswith(("%", "!")) else line for line in source.splitlines())
+    for node in ast.walk(ast.parse(code)):
+        if isinstance(node, ast.Assert):
+            return True
+        if isinstance(node, ast.Call):
+            name = getattr(node.func, "attr", getattr(node.func, "id", ""))
+            if name.startswith("assert"):
+                return True
+    return False
+
+
+def test_notebooks_assert_their_sentences_in_hidden_guard_cells():
+    """One convention in every notebook: a code cell that asserts is hidden and names itself on its
+    first line (# Guard: …, # Answer …, # Solution …); a hidden code cell is one of those; a guard is hidden."""
+    for path in sorted((ROOT / "notebooks").glob("*.ipynb")):
+        nb = json.loads(path.read_text(encoding="utf-8"))
+        for cell in nb["cells"]:
+            if cell["cell_type"] != "code":
+                continue
+            source = "".join(cell["source"])
+            hidden = cell.get("metadata", {}).get("jupyter", {}).get("source_hidden", False)
+            first = source.splitlines()[0] if source else ""
+            where = f"{path.name}, cell {cell.get('id')} ({first[:60]!r})"
+            if _asserts(source):
+                assert hidden, f"{where} asserts but is not hidden"
+            if hidden:
+                assert first.startswith(HIDDEN_KINDS), f"{where} is hidden but does not say it is a {HIDDEN_KINDS}"
+            if first.startswith("# Guard"):
+                assert hidden, f"{where} is a guard but not hidden"
 
 
 def test_environment_is_pinned():
