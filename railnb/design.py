@@ -29,7 +29,8 @@ grows like (V/λ)² without bound as the dip gets shorter or the train faster, u
 wheel loses contact (:func:`contact_loss_sagitta`).
 
 The total load on the wheel adds the static load Q, the semi-static load in a curve Q_I
-(:func:`railnb.loads.semi_static_load`, I the cant deficiency) and the dynamic increment;
+(:func:`railnb.loads.semi_static_load`, I the cant deficiency) and the largest dynamic increment
+of the passage, on the defect or in the ringing after it (:func:`passage_force_per_sagitta`);
 the sleeper under the wheel takes the share Ā of the force into the track (Eq. 2,
 :func:`railnb.track.static_reaction_ratio`).
 
