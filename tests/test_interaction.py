@@ -86,6 +86,46 @@ def test_timoshenko_rail_lowers_the_pinned_pinned_resonance(case_track):
     assert 0.75 * pp(eb) < pp(tim) < 0.95 * pp(eb)
 
 
+def test_pinned_pinned_frequency_honours_the_rails_shear_and_rotary_inertia(case_track):
+    """DiscreteTrack.pinned_pinned_frequency is the simply supported span's: for a Timoshenko rail
+    the lower root of the frequency equation, computed here by its own (numpy's roots), the
+    discrete track's own pinned–pinned wave (its Bloch mode at q = π), and Euler–Bernoulli's
+    π/(2ℓ²)·√(EJ/m_r) in the limit κGA → ∞, ρJ → 0."""
+    EJ, m, ell = case_track.E * case_track.J, case_track.rail_mass, case_track.spacing
+    euler = math.pi / (2 * ell**2) * math.sqrt(EJ / m)
+    assert case_track.pinned_pinned_frequency == pytest.approx(euler, rel=1e-14)
+    kGA, rho_j = interaction.UIC60_SHEAR_STIFFNESS, interaction.STEEL_DENSITY * case_track.J
+    tim = case_track.with_shear()
+    assert (tim.shear_stiffness, tim.rotary_inertia) == (kGA, rho_j)
+    q = math.pi / ell
+    roots = np.roots([rho_j * m / kGA, -(m + rho_j * q**2 + EJ * q**2 * m / kGA), EJ * q**4])  # in ω²
+    closed = math.sqrt(roots.real.min()) / (2 * math.pi)
+    assert tim.pinned_pinned_frequency == pytest.approx(closed, rel=1e-12)
+    assert round(tim.pinned_pinned_frequency) == 1070  # notebook 09: near the ~1 kHz quoted for UIC60
+    f = np.sort(np.abs(tim._bloch.lam[-1].imag)) / (2 * np.pi)
+    assert f[np.argmin(abs(f - closed))] == pytest.approx(closed, rel=0.01)  # the track's own wave
+    # shear alone: ω_EB/√(1 + q²EJ/κGA); then the Euler–Bernoulli limit
+    shear_only = case_track.replace(shear_stiffness=kGA).pinned_pinned_frequency
+    assert shear_only == pytest.approx(euler / math.sqrt(1 + q**2 * EJ / kGA), rel=1e-12)
+    for stiff in (1e12, 1e16):
+        limit = case_track.replace(shear_stiffness=stiff, rotary_inertia=1e-6 * rho_j).pinned_pinned_frequency
+        assert limit == pytest.approx(euler, rel=10 * EJ * q**2 / stiff + 1e-6)
+    with pytest.raises(ValueError, match=r"^density \[kg/m\^3\]"):
+        case_track.with_shear(density=-1.0)
+
+
+def test_critical_speed_counts_the_sleepers(case_track):
+    """One track critical speed per track: Winkler's c_cr of the rail with its sleepers' mass spread
+    along it, m₀ = m_r + m_s/ℓ (the case's m0, so notebook 07's 1361 km/h), k = ρ_total/ℓ; the
+    rail's mass alone would give 2786 km/h."""
+    k = case_track.rho_total / case_track.spacing
+    assert case_track.smeared_mass == pytest.approx(CASE_STUDY.m0, rel=1e-12)
+    assert case_track.critical_speed == pytest.approx(
+        winkler.critical_speed(CASE_STUDY.E, CASE_STUDY.J, CASE_STUDY.m0, CASE_STUDY.rho / CASE_STUDY.spacing), rel=1e-12)
+    assert round(case_track.critical_speed * 3.6) == 1361
+    assert round(float(winkler.critical_speed(case_track.E, case_track.J, case_track.rail_mass, k)) * 3.6) == 2786
+
+
 # --- statics and the smeared support ---------------------------------------------------
 
 
@@ -422,27 +462,28 @@ def test_a_negligible_suspension_changes_nothing(case_track, wheel):
 def test_dipped_joint_shows_p1_and_p2_and_p2_matches_jenkins(case_track, wheel, speed_kmh, angle):
     """P1, the first peak (the largest within 0.5 ms of the kink), falls in Jenkins' P1
     window of 0.25–0.5 ms (Jenkins et al., 1974, as commonly quoted), is the first local maximum, and is
-    above P2; P2 between T_n/8 and T_n/2, within ±5 % of Jenkins' formula with the paper's
-    equivalent m_TRACK, h_TRACK and damping (the beam model gives 0.99–1.02 of it from 80
-    to 250 km/h). Increments are measured from the same run on a perfect rail, which
-    takes the sleeper-passing ripple out."""
+    above P2; P2 between T_n/8 and T_n/2 (model_comparison.joint_peaks, which notebook 09 reads
+    them with). Increments are measured from the same run on a perfect rail, which takes the
+    sleeper-passing ripple out.
+
+    Like with like: the beam model's contact P2 is 1.28–1.32 times the paper's model's own
+    contact P2 (m_NSM/M of its force into the track after the kink) — the paper's is 22–24 %
+    low; Jenkins' formula, the first peak of the force into the track damped to first order in
+    ζ, is 0.88–0.93 of the paper's model's exact one (ζ = 0.17). The beam model's contact P2 also
+    comes within ±5 % of Jenkins' formula (0.99–1.02 from 80 to 250 km/h): two different forces
+    that happen to agree on this track, not a check of either."""
     V = speed_kmh / 3.6
-    joint = interaction.dipped_joint(angle)
-    r = interaction.run(case_track, wheel, V, joint, after=1.0)
-    ref = interaction.run(case_track, wheel, V, interaction.flat(joint.end), after=1.0,
-                          time_step=r.time_step)
+    j = model_comparison.dipped_joint_forces(case_track, wheel, V, angle)
     d = model_comparison.equivalent_one_dof(case_track, wheel)
-    t = (r.s - joint.end / 2) / V
-    inc = r.contact_force - ref.contact_force
-    first = (t >= 0) & (t <= 0.5e-3)
-    p1, t_p1 = inc[first].max(), t[first][np.argmax(inc[first])]
-    rising = np.flatnonzero((inc[1:-1] >= inc[:-2]) & (inc[1:-1] > inc[2:]) & (t[1:-1] >= 0)) + 1
-    assert 0.25e-3 <= t_p1 <= 0.5e-3 and t[rising[0]] == t_p1
-    p2 = inc[(t > d.natural_period / 8) & (t <= d.natural_period / 2)].max()
-    gamma = 2 * d.damping_ratio * math.sqrt(d.h_track * (d.m_nsm + d.m_track))
-    jenkins = methods.jenkins_p2(Q, angle, V, wheel.mass, d.m_track, d.h_track, gamma) - Q
-    assert p1 > 1.1 * p2
-    assert p2 == pytest.approx(jenkins, rel=0.05)
+    p = j.beam_peaks
+    assert 0.25e-3 <= p.p1_time <= 0.5e-3 and p.first_peak_time == p.p1_time
+    jenkins = methods.jenkins_p2(Q, angle, V, wheel.mass, d.m_track, d.h_track, d.damping) - Q
+    assert j.jenkins_p2 == pytest.approx(jenkins, rel=1e-12)
+    assert p.p1 > 1.1 * p.p2
+    assert p.p2 == pytest.approx(jenkins, rel=0.05)
+    assert 1.25 < p.p2 / j.paper_contact_p2 < 1.35  # contact against contact: the paper's is 22–24 % low
+    assert j.paper_contact_p2 == pytest.approx(j.mass_ratio * j.paper_track_p2, rel=1e-6)
+    assert 0.85 < j.jenkins_p2 / j.paper_track_p2 < 0.95  # track against track: first order in ζ = 0.17
 
 
 # --- profiles --------------------------------------------------------------------------
