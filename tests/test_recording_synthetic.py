@@ -102,3 +102,49 @@ def test_what_synthetic_refuses():
         synthetic(0.0)
     with pytest.raises(ValueError, match=r"step \[m\] must be below 1\.5"):
         synthetic(100.0, step=2.0, spectrum=None, measured="D1")
+
+
+def test_a_drift_moves_the_line_in_the_file_not_the_line_itself():
+    """s = x + e(x): the same background and dips, seen at the file's chainage of their true place."""
+    plain = synthetic(2000.0, seed=4, dips=[(700.0, 10.0, 0.01, "left")])
+    shifted = synthetic(2000.0, seed=4, dips=[(700.0, 10.0, 0.01, "left")], drift=(3.0, 0.0))
+    # a whole number of steps (12): the same samples, exactly (the Fourier interpolation at its nodes)
+    np.testing.assert_allclose(shifted.left[12:], plain.left[:-12], rtol=0, atol=1e-15)
+    np.testing.assert_allclose(shifted.right[12:], plain.right[:-12], rtol=0, atol=1e-15)
+    assert any("location drift" in n and "e(x) = 3 m + 0 (x - 0 m)" in n for n in shifted.notes)
+    # a fraction of a step: the background read between samples matches the cosines' sum (a finer read)
+    from railnb.recording.synthetic import _periodic_read
+
+    sp = irregularity.german_spectrum("low")  # its waves down to two steps, as synthetic draws them
+    eta = irregularity.random_profile(sp, 1000.0, 0.25, seed=1, band=(sp.band[0], np.pi / 0.25 * (1 - 1e-9))).eta
+    where = np.linspace(0.0, 999.0, 3001) + 0.1
+    np.testing.assert_allclose(_periodic_read(eta, 0.25, where), _periodic_read(eta, 0.25, where, up=64),
+                               rtol=0, atol=1e-4 * eta.std())
+
+
+def test_a_stretch_and_a_table_of_errors_put_each_dip_where_they_say():
+    dips = [(500.0, 12.0, 0.01, "both"), (1500.0, 12.0, 0.01, "both")]
+    stretched = synthetic(2000.0, spectrum=None, dips=dips, drift=(-2.0, 2e-3), start=100.0)
+    for c in (500.0, 1500.0):
+        s = c - 2.0 + 2e-3 * (c - 100.0)
+        near = np.abs(stretched.chainage - s) < 8.0
+        centre = np.sum(stretched.chainage[near] * stretched.left[near]) / np.sum(stretched.left[near])
+        assert centre == pytest.approx(s, abs=1e-3)  # the sampled dip's centroid, to 1e-3 m
+        width = np.ptp(stretched.chainage[near][stretched.left[near] > 0])  # λ (1 + r), to a step
+        assert width == pytest.approx(12.0 * (1 + 2e-3), abs=0.5)
+    table = synthetic(2000.0, spectrum=None, dips=dips, drift=[(0.0, 0.0), (1000.0, 4.0)])
+    for c, e in ((500.0, 2.0), (1500.0, 4.0)):  # linear between the rows, constant beyond
+        near = np.abs(table.chainage - c - e) < 8.0
+        centre = np.sum(table.chainage[near] * table.left[near]) / np.sum(table.left[near])
+        assert centre == pytest.approx(c + e, abs=1e-3)
+
+
+def test_a_drift_that_is_not_one_says_so():
+    with pytest.raises(ValueError, match=r"drift\[1\] \(stretch r\) \[-\] must be .*\(-0.5, 0.5\); got 0.7"):
+        synthetic(500.0, drift=(0.0, 0.7))
+    with pytest.raises(ValueError, match=r"drift must be a pair \(offset e0 \[m\], stretch r \[-\]\) or rows"):
+        synthetic(500.0, drift=[1.0, 2.0, 3.0])
+    with pytest.raises(ValueError, match=r"true chainages x_k \[m\] must increase"):
+        synthetic(500.0, drift=[(100.0, 0.0), (50.0, 1.0)])
+    with pytest.raises(ValueError, match=r"keep the file's chainage increasing .* between x = 0 and 10 m"):
+        synthetic(500.0, drift=[(0.0, 0.0), (10.0, -20.0)])
