@@ -9,7 +9,10 @@ The face of the package; the modules, bottom to top:
   raw, band-passed (D1, D2) or chord recording on a signal and on a cosine dip, the fit of
   one dip in that domain (:func:`fit_dip`) and the search for every isolated dip
   (:func:`find_defects`).
-* :mod:`railnb.recording.synthetic` — recordings made by railnb, with dips at known places.
+* :mod:`railnb.recording.synthetic` — recordings made by railnb, with dips at known places (and,
+  with ``drift``, a chainage that drifts from the line's).
+* :mod:`railnb.recording.alignment` — two runs of one line aligned: the chainage offset, per
+  window along the line, from the cross-correlation of their searched signals (:func:`align`).
 * :mod:`railnb.recording.screening` — the decision: every dip of a recording judged at the line
   speed (:func:`railnb.assessment.assess`) and ranked (:func:`screen`, :func:`screen_files`).
 """
@@ -19,6 +22,7 @@ try:
 except ImportError:  # pragma: no cover - the recordings' extra is missing
     raise ImportError("railnb.recording needs pandas (the recordings' extra): pip install 'railnb[recordings]'") from None
 
+from .alignment import MIN_CORRELATION, MIN_OVERLAP, Alignment, align
 from .measuring import (CONSISTENT, DEFECT_UNITS, FLOOR, FOOTPRINT, GRID_RATIO, RESOLVED, Fit, find_defects,
                         fit_dip, measure, measured_dip, searched_measurement, searched_signal, wavelength_bounds)
 from .records import LEVEL_UNITS, RAILS, STEP_TOLERANCE, Measurement, Recording, measurement, read_csv
@@ -56,4 +60,8 @@ __all__ = [
     "default_threshold",
     "REPORT_FROM",
     "SECTION_LENGTH",
+    "align",
+    "Alignment",
+    "MIN_CORRELATION",
+    "MIN_OVERLAP",
 ]
