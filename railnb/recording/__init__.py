@@ -15,6 +15,9 @@ The face of the package; the modules, bottom to top:
   window along the line, from the cross-correlation of their searched signals (:func:`align`).
 * :mod:`railnb.recording.screening` — the decision: every dip of a recording judged at the line
   speed (:func:`railnb.assessment.assess`) and ranked (:func:`screen`, :func:`screen_files`).
+* :mod:`railnb.recording.growth` — screenings of one line over time: each defect matched across
+  them, its growth, the date it reaches its limit, the maintenance list (:func:`compare`,
+  :func:`compare_files`).
 """
 
 try:
@@ -23,6 +26,8 @@ except ImportError:  # pragma: no cover - the recordings' extra is missing
     raise ImportError("railnb.recording needs pandas (the recordings' extra): pip install 'railnb[recordings]'") from None
 
 from .alignment import MIN_CORRELATION, MIN_OVERLAP, Alignment, align
+from .growth import (DROP, GROWTH_UNITS, HORIZON, MATCH_AT_LEAST, MATCH_WITHIN, REPEATABILITY, SIGNIFICANT,
+                     WAVELENGTH_RATIO, Comparison, compare, compare_files)
 from .measuring import (CONSISTENT, DEFECT_UNITS, FLOOR, FOOTPRINT, GRID_RATIO, RESOLVED, Fit, find_defects,
                         fit_dip, measure, measured_dip, searched_measurement, searched_signal, wavelength_bounds)
 from .records import LEVEL_UNITS, RAILS, STEP_TOLERANCE, Measurement, Recording, measurement, read_csv
@@ -64,4 +69,15 @@ __all__ = [
     "Alignment",
     "MIN_CORRELATION",
     "MIN_OVERLAP",
+    "compare",
+    "compare_files",
+    "Comparison",
+    "REPEATABILITY",
+    "MATCH_AT_LEAST",
+    "MATCH_WITHIN",
+    "WAVELENGTH_RATIO",
+    "DROP",
+    "SIGNIFICANT",
+    "HORIZON",
+    "GROWTH_UNITS",
 ]

@@ -21,7 +21,12 @@ otherwise — band-passed, so without a mean) peaks, both rails together:
           {\sqrt{\sum_r \sum_k a_r(s_k)^2 \cdot \sum_r \sum_k b_r(s_k - \tau)^2}}
 
 with a the reference's signal and b the other's, each sum over the samples s_k of the window
-where both runs have data at that lag (gaps left out, never bridged). ρ is computed for every
+where both runs have data at that lag (gaps left out, never bridged). Each rail's signal is
+first clipped at ±3 σ (:data:`CLIP`; σ = 1.4826 × its median absolute value, the rms of its
+background whatever its dips): the large dips, which change between runs (grown, tamped, new),
+weigh no more than the background texture around them, which does not. (On the shipped growth
+runs a new 12 mm dip lowered its 500 m window's ρ from about 0.96 to 0.79 unclipped, 0.84
+clipped.) ρ is computed for every
 lag of whole reference steps within ±``max_offset`` by FFTs (the masked normalised
 cross-correlation: products, energies and overlaps each one correlation), and the peak is
 refined to a fraction of a step by the parabola through the three largest values:
@@ -69,10 +74,12 @@ from .._validation import check
 from .measuring import searched_measurement, searched_signal
 from .records import Recording
 
-__all__ = ["MIN_CORRELATION", "MIN_OVERLAP", "Alignment", "align"]
+__all__ = ["CLIP", "MIN_CORRELATION", "MIN_OVERLAP", "Alignment", "align"]
 
 #: The smallest peak correlation an offset is trusted from (module docstring). [-]
 MIN_CORRELATION = 0.5
+#: The searched signals are clipped at this many robust standard deviations before they are correlated. [-]
+CLIP = 3.0
 #: A lag is compared only where the runs overlap on at least this fraction of the window's samples. [-]
 MIN_OVERLAP = 0.5
 
@@ -191,6 +198,16 @@ def _on_grid(rec, signals, rails, positions):
         v = signals[rail]
         out[rail] = np.where(mask, (1.0 - w) * v[j - 1] + w * v[j], 0.0)
     return out, mask.astype(float)
+
+
+def _clipped(signals):
+    """Each rail's signal clipped at ±CLIP σ, σ = 1.4826 × its median absolute value (the rms of a Gaussian
+    background, whatever its dips); a signal without background (σ = 0) as it is."""
+    out = {}
+    for rail, v in signals.items():
+        sigma = 1.4826 * float(np.median(np.abs(v)))
+        out[rail] = np.clip(v, -CLIP * sigma, CLIP * sigma) if sigma > 0.0 else v
+    return out
 
 
 def _ref_grid(rec, signals, rails):
@@ -331,11 +348,11 @@ def align(reference, other, *, max_offset=50.0, window=None, min_correlation=MIN
                          "in common to align on")
     h = reference.step
     lags = int(np.ceil(max_offset / h))
-    a, ma = _ref_grid(reference, searched_signal(reference), rails)
+    a, ma = _ref_grid(reference, _clipped(searched_signal(reference)), rails)
     c0 = float(reference.chainage[0])
     # the other run on the reference's grid, extended by the search either side
     positions = c0 + (np.arange(-lags, ma.size + lags)) * h
-    b, mb = _on_grid(other, searched_signal(other), rails, positions)
+    b, mb = _on_grid(other, _clipped(searched_signal(other)), rails, positions)
     lo = max(c0, float(other.chainage[0]) - max_offset)
     hi = min(float(reference.chainage[-1]), float(other.chainage[-1]) + max_offset)
     if hi - lo < 2.0 * max_offset:
