@@ -225,8 +225,9 @@ def _ref_grid(rec, signals, rails):
 
 
 def _correlate(a, b):
-    """Σ_k a_k b_{k+s} for s = 0 … len(b) − len(a) (scipy's 'valid' correlation)."""
-    return signal.correlate(b, a, mode="valid")
+    """Σ_k a_k b_{k+s} for s = 0 … len(b) − len(a) (scipy's 'valid' correlation), by FFT: the direct sum
+    calls BLAS's dot once per lag, which on a loaded machine took seconds where the FFT takes milliseconds."""
+    return signal.correlate(b, a, mode="valid", method="fft")
 
 
 def _window_peak(a, ma, b, mb, rails, first, last, lags):
