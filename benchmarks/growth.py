@@ -15,8 +15,10 @@ Timed side by side, interleaved, medians of the repeats (:mod:`benchmarks.timing
 
 * ``screen`` of one run at 160 km/h, FRA class 6, the default threshold — the baseline: what
   a comparison must not cost much more than;
-* ``align``, one offset (``window=None``), and ``align, window=500 m`` (an offset per window,
-  ±50 m searched), each with the searched signals of both runs;
+* ``align``, one offset (``window=None``; on the first run offset by 4.2 m with its own noise, as
+  one offset cannot follow the stretch: it is refused there), and ``align, window=500 m`` (an
+  offset per window, ±50 m searched, on the drifting run), each with the searched signals of
+  both runs;
 * ``compare`` of the two screenings, given the alignment (matching, growth, forecast);
 * ``align (500 m) + compare`` together.
 
@@ -44,7 +46,8 @@ DATES = ("2025-06-02", "2026-06-01")
 
 
 def make_runs(length):
-    """The two runs (module docstring) and the dips of the first."""
+    """The two runs (module docstring), the first offset by 4.2 m with its own noise (no stretch: one offset
+    aligns it), and the dips of the first."""
     from railnb.recording import Recording, synthetic
 
     rng = np.random.default_rng(0)
@@ -57,7 +60,9 @@ def make_runs(length):
     second = synthetic(length, 0.25, dips=later, seed=1, drift=DRIFT)
     noise = synthetic(length, 0.25, seed=2)
     second = Recording.from_arrays(second.chainage, second.left + 0.2 * noise.left, second.right + 0.2 * noise.right)
-    return first, second, dips
+    shifted = Recording.from_arrays(first.chainage + DRIFT[0], first.left + 0.2 * noise.left,
+                                    first.right + 0.2 * noise.right)  # an offset alone: one offset aligns it
+    return first, second, shifted, dips
 
 
 def bench_growth(quick=False, reps=None):
@@ -65,13 +70,13 @@ def bench_growth(quick=False, reps=None):
 
     length = 5_000.0 if quick else 100_000.0
     reps = reps or (2 if quick else 5)
-    first, second, dips = make_runs(length)
+    first, second, shifted, dips = make_runs(length)
     kwargs = {"track_class": TRACK_CLASS}
     screened = [screen(first, SPEED, **kwargs), screen(second, SPEED, **kwargs)]  # the tables' caches: once
     windowed = align(first, second, max_offset=50.0, window=500.0)
     times = interleaved({
         "screen (one run)": lambda: screen(first, SPEED, **kwargs),
-        "align, one offset": lambda: align(first, second, max_offset=50.0),
+        "align, one offset": lambda: align(first, shifted, max_offset=50.0),
         "align, window=500 m": lambda: align(first, second, max_offset=50.0, window=500.0),
         "compare (given the alignment)": lambda: compare(screened, DATES, alignments=[None, windowed]),
         "align (500 m) + compare": lambda: compare(screened, DATES, recordings=[first, second], max_offset=50.0,

@@ -124,7 +124,7 @@ def test_an_offset_beyond_the_search_is_refused_at_the_edge():
         align(reference, other, max_offset=20.0)
     assert align(reference, other, max_offset=25.0).offset == pytest.approx(-20.3, abs=0.01)
     # far beyond, the edge is as unrelated as a stranger: refused for its correlation, and the message says why
-    with pytest.raises(ValueError, match=r"below min_correlation = 0.5.*or be offset by more than max_offset = 20 m"):
+    with pytest.raises(ValueError, match=r"below min_correlation = 0.5.*be offset by more than max_offset = 20 m"):
         align(reference, synthetic(1500.0, seed=2, drift=(30.0, 0.0)), max_offset=20.0)
 
 
@@ -145,3 +145,14 @@ def test_bad_input_names_what_it_got():
     far = synthetic(600.0, seed=1, start=5000.0)
     with pytest.raises(ValueError, match=r"overlap on 0 m within max_offset = 50 m: too little to align"):
         align(rec, far)
+
+
+def test_one_offset_cannot_follow_a_stretch_and_says_so():
+    """A stretch of 2 ‰ over 4 km moves the offset by 8 m: no single lag lines the runs up, and the refusal says
+    to pass a window, which does."""
+    reference = synthetic(4000.0, seed=13)
+    other = synthetic(4000.0, seed=13, drift=(0.0, 2e-3))
+    with pytest.raises(ValueError, match=r"below min_correlation = 0.5.*pass a window \(e.g. 500 m\) to follow a drift"):
+        align(reference, other, max_offset=20.0)
+    a = align(reference, other, max_offset=20.0, window=500.0)
+    np.testing.assert_allclose(a.offsets, -2e-3 * a.chainage, rtol=0, atol=0.05)

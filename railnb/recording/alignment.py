@@ -373,10 +373,12 @@ def align(reference, other, *, max_offset=50.0, window=None, min_correlation=MIN
             raise ValueError(f"align: over {where} {why} (max_offset = {max_offset:g} m, {asked})")
         offset = (lags - s) * h
         if rho < min_correlation:
+            advice = ("pass a window (e.g. 500 m) to follow a drift" if window is None else
+                      "a shorter window follows a drift, a longer one correlates more samples")
             raise ValueError(f"align: over {where} the correlation of the searched signals peaks at ρ = {rho:.3f} "
                              f"(offset {offset:+.3g} m), below min_correlation = {min_correlation:g}: too low to "
-                             f"trust. The runs may not record the same track there, or be offset by more than "
-                             f"max_offset = {max_offset:g} m; a longer window correlates more samples ({asked}).")
+                             f"trust. The runs may not record the same track there, be offset by more than "
+                             f"max_offset = {max_offset:g} m, or drift within the window ({asked}): {advice}.")
         if why == "edge":
             raise ValueError(f"align: over {where} the correlation peaks at the edge of the search, offset "
                              f"{offset:+.3g} m (ρ = {rho:.3f}): the offset may lie beyond max_offset = "

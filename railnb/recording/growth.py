@@ -51,7 +51,11 @@ Status
   ``"stable"``: every other defect, one seen once included.
 
 An absence that tells nothing — a defect near the threshold, which a run's noise lets through or
-not — makes a defect neither new nor maintained; the note says where it was not found.
+not — makes a defect neither new nor maintained; the note says where it was not found. A
+recording covers a place if the place, put on the recording's own chainage, lies within its
+gap-free segments (given ``recordings``) or else its screening's 200 m sections (the first and
+last cut to their share of the samples); a recording that does not cover a defect's place says
+nothing of it.
 
 Forecast
 --------
@@ -105,8 +109,8 @@ from .alignment import Alignment, align
 from .records import Recording, read_csv
 from .screening import Screening, screen
 
-__all__ = ["MATCH_AT_LEAST", "MATCH_WITHIN", "WAVELENGTH_RATIO", "REPEATABILITY", "DROP", "SIGNIFICANT",
-           "HORIZON", "GROWTH_UNITS", "Comparison", "compare", "compare_files"]
+__all__ = ["MATCH_AT_LEAST", "MATCH_WITHIN", "WAVELENGTH_RATIO", "REPEATABILITY", "DROP", "DROP_REPEATABILITY",
+           "SIGNIFICANT", "FOUND_AFTER_HALF", "HORIZON", "GROWTH_UNITS", "Comparison", "compare", "compare_files"]
 
 #: Two runs' defects match within at least this distance of their centres. [m]
 MATCH_AT_LEAST = 1.0
