@@ -25,11 +25,11 @@ where both runs have data at that lag (gaps left out, never bridged). Each rail'
 first clipped at ±3 σ (:data:`CLIP`; σ = 1.4826 × its median absolute value, the rms of its
 background whatever its dips): the large dips, which change between runs (grown, tamped, new),
 weigh no more than the background texture around them, which does not. (On the shipped growth
-runs a new 12 mm dip lowered its 500 m window's ρ from about 0.96 to 0.79 unclipped, 0.84
-clipped.) ρ is computed for every
-lag of whole reference steps within ±``max_offset`` by FFTs (the masked normalised
-cross-correlation: products, energies and overlaps each one correlation), and the peak is
-refined to a fraction of a step by the parabola through the three largest values:
+runs, the last run's new 17 mm dip lowered its 500 m window's ρ to 0.68 unclipped, 0.80
+clipped; the other windows' median was 0.96.) ρ is computed for every lag of whole reference
+steps within ±``max_offset`` by FFTs (the masked normalised cross-correlation: products,
+energies and overlaps each one correlation), and the peak is refined to a fraction of a step by
+the parabola through the three largest values:
 
 .. math:: \tau = \tau_j + h\,\frac{\rho_{j-1} - \rho_{j+1}}{2\,(\rho_{j-1} - 2\rho_j + \rho_{j+1})}.
 
@@ -46,10 +46,11 @@ Drift
 -----
 With ``window`` the reference's part that the other run can reach is cut into windows at the
 multiples of ``window`` of its chainage (a piece at either end shorter than half a window joins
-its neighbour); each gets its own offset, at the centroid of the samples it compared. :meth:`Alignment.offset_at` interpolates them linearly along the reference's
-chainage (constant beyond the first and last centroid), and :attr:`Alignment.offset` is their
-median. A drift within a window blurs its peak: a stretch r moves the offset by r·window across
-it (0.5 m for 1 ‰ over 500 m); the window's offset is that of its middle.
+its neighbour); each gets its own offset, at the centroid of the samples it compared.
+:meth:`Alignment.offset_at` interpolates them linearly along the reference's chainage (constant
+beyond the first and last centroid), and :attr:`Alignment.offset` is their median. A drift
+within a window blurs its peak: a stretch r moves the offset by r·window across it (0.5 m for
+1 ‰ over 500 m); the window's offset is that of its middle.
 
 When it refuses
 ---------------
@@ -57,9 +58,11 @@ Two unrelated signals correlate too: over a window of W metres of D1 signal (abo
 independent samples) the largest of the 2·max_offset/h lags is that of chance. On German
 low-disturbance background, 200 pairs of unrelated 500 m windows searched over ±50 m at 0.25 m
 peaked at ρ = 0.16 (median), 0.28 (99th percentile), 0.29 at most; a shorter window peaks
-higher. Below :data:`MIN_CORRELATION` (0.5) the offset is refused — a ValueError naming the chainage range, the correlation found, the threshold and what
-to change —, and so is a peak at the edge of the search (the offset may lie beyond
-``max_offset``).
+higher. Below :data:`MIN_CORRELATION` (0.5) the offset is refused — a ValueError naming the
+chainage range, the correlation found, the threshold and what to change —, and so is a peak at
+the edge of the search (the offset may lie beyond ``max_offset``). One offset cannot follow a
+drift: over 100 km a stretch of 0.3 ‰ moves it by 30 m, and the whole run's ρ falls to chance
+(0.09 on two such runs), refused with the advice to pass a window.
 """
 
 from __future__ import annotations

@@ -253,17 +253,19 @@ class _Row:
     def __init__(self, k, x, row, ambiguous_note=""):
         self.seen = {k: (x, row)}
         self.latest = k  # the recordings come in date order: the last one added is the latest
+        self._sum = x
         self.skipped = {}  # recording -> why (an ambiguous match)
         self.born_ambiguous = bool(ambiguous_note)
         self.notes = [ambiguous_note] if ambiguous_note else []
 
     @property
     def chainage(self):
-        return float(np.mean([x for x, _ in self.seen.values()]))
+        return self._sum / len(self.seen)
 
     def add(self, k, x, row):
         self.seen[k] = (x, row)
         self.latest = k
+        self._sum += x
 
     @property
     def last(self):
@@ -308,7 +310,8 @@ def _match(tables, order, dates):
         sort = np.argsort(centres)
         sorted_centres = centres[sort]
         pairs = []
-        for d, (x, (_, row)) in enumerate(zip(xs, table.iterrows())):
+        records = table.to_dict("records")  # plain dicts: a pandas row per access cost most of the matching
+        for d, (x, row) in enumerate(zip(xs, records)):
             reach = max(MATCH_AT_LEAST, MATCH_WITHIN * float(row["wavelength"]))
             lo, hi = np.searchsorted(sorted_centres, [x - reach, x + reach + 1e-9])
             pairs += [(int(sort[j]), d) for j in range(lo, hi) if rows[int(sort[j])].matches(x, row)]
@@ -316,7 +319,7 @@ def _match(tables, order, dates):
         for members, defects in _components(len(rows), len(table), pairs):
             if len(members) == 1 and len(defects) == 1:
                 r, d = next(iter(members)), next(iter(defects))
-                rows[r].add(k, float(xs[d]), table.iloc[d])
+                rows[r].add(k, float(xs[d]), records[d])
                 matched.add(d)
                 continue
             near = ", ".join(f"{rows[r].chainage:.1f} m" for r in sorted(members))
@@ -327,11 +330,11 @@ def _match(tables, order, dates):
                 rows[r].skipped[k] = note
                 rows[r].notes.append(note)
             for d in defects:
-                rows.append(_Row(k, float(xs[d]), table.iloc[d], note))
+                rows.append(_Row(k, float(xs[d]), records[d], note))
                 matched.add(d)
         for d in range(len(table)):
             if d not in matched:
-                rows.append(_Row(k, float(xs[d]), table.iloc[d]))
+                rows.append(_Row(k, float(xs[d]), records[d]))
     return rows
 
 
@@ -434,6 +437,9 @@ def _forecast(row, order, dates, years, covered, thresholds, repeatability):
             out.update(growth=g)
             dated = True
             notes.append(f"seen once since the drop: growth taken as before it, {g * 1e3:.3g} mm/year")
+        else:
+            g = math.nan
+            notes.append("seen once since the drop, and not growing before it: no growth measured, no date")
     elif absent is not None:  # seen once, near the threshold before: the fastest growth from zero then
         dt = years[first] - years[absent]
         g, u = alpha[0] / dt, 0.0
