@@ -1,10 +1,10 @@
 r"""Align two runs of one line: the chainage offset that puts the same features at the same place.
 
-A recording car's chainage is its odometer's: two runs of one line disagree on where a feature
-is by metres (two runs 34 days apart were 5–6 m apart), and the disagreement drifts along the
-line (wheel slip, a worn wheel's diameter, milepost resets). Before two screenings of a line can
-be compared defect by defect, the runs are aligned, as the tools around recordings do, by the
-cross-correlation of their signals.
+A recording car's chainage is its odometer's: two runs of one line, weeks apart, disagree on
+where a feature is by metres, and the disagreement drifts along the line (wheel slip, a worn
+wheel's diameter, milepost resets). Before two screenings of a line can be compared defect by
+defect, the runs are aligned, as the tools around recordings do, by the cross-correlation of
+their signals.
 
 The offset
 ----------

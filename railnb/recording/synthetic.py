@@ -20,7 +20,7 @@ same length, step and seed shows the same profile through every operator.
 Location drift
 --------------
 A recording car's chainage is its odometer's, and it drifts from the line's: wheel slip, a
-worn wheel's diameter, a milepost reset (two runs of one line were found 5–6 m apart). With
+worn wheel's diameter, a milepost reset; runs of one line weeks apart disagree by metres. With
 ``drift`` the file's chainage s of a point whose true chainage (the line's, where the dips are
 placed) is x is
 
