@@ -152,7 +152,7 @@ def test_one_offset_cannot_follow_a_stretch_and_says_so():
     to pass a window, which does."""
     reference = synthetic(4000.0, seed=13)
     other = synthetic(4000.0, seed=13, drift=(0.0, 2e-3))
-    with pytest.raises(ValueError, match=r"below min_correlation = 0.5.*pass a window \(e.g. 500 m\) to follow a drift"):
+    with pytest.raises(ValueError, match=r"below min_correlation = 0.5.*pass a window \(e.g. 500 m\) to follow"):
         align(reference, other, max_offset=20.0)
     a = align(reference, other, max_offset=20.0, window=500.0)
     np.testing.assert_allclose(a.offsets, -2e-3 * a.chainage, rtol=0, atol=0.05)

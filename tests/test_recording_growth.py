@@ -295,8 +295,9 @@ def test_a_network_gives_the_table_of_each_line_with_its_name(network):
 def test_a_network_on_a_dask_cluster_gives_the_same_table(network):
     distributed = pytest.importorskip("dask.distributed")
     serial, _ = compare_files(network, V, read=READ, max_workers=1, track_class=6, max_offset=10.0)
-    with distributed.LocalCluster(n_workers=2, threads_per_worker=1, processes=True, dashboard_address=":0") as cluster, \
-            distributed.Client(cluster) as client:
+    # a free port for the scheduler's HTTP server: with None it still binds 8787, which another session may hold
+    with distributed.LocalCluster(n_workers=2, threads_per_worker=1, processes=True,
+                                  dashboard_address=":0") as cluster, distributed.Client(cluster) as client:
         on_dask, comparisons = compare_files(network, V, read=READ, client=client, track_class=6, max_offset=10.0)
     pd.testing.assert_frame_equal(serial, on_dask)
     assert isinstance(comparisons["south"], Comparison)

@@ -1,4 +1,4 @@
-r"""Compare screenings of one line over time: each defect matched across the runs, its growth, when it reaches its limit.
+r"""Compare screenings of one line over time: each defect matched across runs, its growth, when it reaches its limit.
 
 A line recorded every few months shows its dips deepen. :func:`compare` takes two or more
 screenings of the same line (:func:`railnb.recording.screen`), puts them on one chainage (the
