@@ -180,6 +180,28 @@ class Comparison:
         """The defects that reach their limit on a forecast date (``limit_date`` not NaT), soonest first."""
         return self.defects[self.defects["limit_date"].notna()]
 
+    def csv_text(self) -> str:
+        """:attr:`defects` as CSV text with a row of units under the names (dates as YYYY-MM-DD, empty for
+        none), SI, the maintenance list's order."""
+        table = self.defects.copy()
+        units = table.attrs.get("units", {})
+        header = [units.get(c, "m" if c.startswith("sagitta_") else "") for c in table.columns]
+        for c in table.columns:
+            if pd.api.types.is_datetime64_any_dtype(table[c]):
+                table[c] = table[c].dt.strftime("%Y-%m-%d")
+        body = table.astype(object).where(table.notna(), "")
+        return pd.concat([pd.DataFrame([header], columns=table.columns), body], ignore_index=True).to_csv(
+            index=False, lineterminator="\n")
+
+    def to_csv(self, path):
+        """Write :meth:`csv_text` to ``path`` (UTF-8; parent folders are created). Returns the path."""
+        from pathlib import Path
+
+        path = Path(path)
+        path.parent.mkdir(parents=True, exist_ok=True)
+        path.write_text(self.csv_text(), encoding="utf-8")
+        return path
+
 
 def _dates(dates, n):
     if isinstance(dates, (str, bytes)) or not hasattr(dates, "__len__"):
