@@ -55,6 +55,11 @@ def _drawn_although_animated(artist) -> bool:
     return tuple(matplotlib.__version_info__[:2]) < (3, 11) and isinstance(artist, AxesImage)
 
 
+def _text(markup: str) -> str:
+    """A read-out cell's text: its inline tags left out, the rest as written."""
+    return re.sub(r"<[^>]+>", "", markup).strip()
+
+
 def slider(description, value, low, high, step, fmt=".3g", *, integer=False, tooltip=""):
     """A bounded slider whose description carries the unit, e.g. ``"speed [km/h]"``.
 
@@ -230,22 +235,54 @@ class Dashboard:
         return {name: control.value for name, control in self.controls.items()}
 
     def set(self, **values):
-        """Set controls by name, as a user dragging them would (tests, notebooks)."""
+        """Set controls by name, as a user dragging them would (tests, notebooks): all of them, then
+        one update and redraw (none if nothing changed, as a slider set to its own value sends no
+        event)."""
         unknown = set(values) - set(self.controls)
         if unknown:
             raise KeyError(f"no control named {sorted(unknown)}; controls: {sorted(self.controls)}")
-        for name, value in values.items():
-            self.controls[name].value = value
+        with self.batch():
+            for name, value in values.items():
+                self.controls[name].value = value
         return self
 
+    @contextmanager
+    def batch(self):
+        """Change several controls as one move: no update while inside, one at the end if any value
+        changed. Nested batches are one."""
+        if self._holding:
+            yield
+            return
+        before = self.values()
+        self._holding = True
+        try:
+            yield
+        finally:
+            self._holding = False
+        if self.values() != before:
+            self._on_change(None)
+
+    _holding = False
+
     def _on_change(self, _change):
+        if self._holding:
+            return
         with self.lock:
             start = time.perf_counter()
             before = self._limits()
             self.update()
-            changed = {ax: old for ax, old, new in zip(self.fig.axes, before, self._limits()) if old != new}
-            self.redraw(full=bool(changed), axes=changed)
+            self._redraw_changed(before)
             self.timings.append(time.perf_counter() - start)
+            self.after_update()
+
+    def _redraw_changed(self, before):
+        """Blit, or redraw the axes whose limits changed since ``before`` (:meth:`_limits`)."""
+        changed = {ax: old for ax, old, new in zip(self.fig.axes, before, self._limits()) if old != new}
+        self.redraw(full=bool(changed), axes=changed)
+
+    def after_update(self):
+        """Called after each move has been shown (a control, or one :meth:`set`), under the lock:
+        for what a dashboard does next — schedule a slow result for the release. Default nothing."""
 
     def _limits(self):
         return [(ax.get_xlim(), ax.get_ylim()) for ax in self.fig.axes]
@@ -519,6 +556,8 @@ class Dashboard:
         The cells never wrap (the dashboard's style sheet): the read-out is as wide as its
         longest row, and the layout gives it that room.
         """
+        rows = [(str(label), str(value)) for label, value in rows]
+        self._readout_data = rows
         body = "".join(
             f"<tr><td style='padding-right:1em;white-space:nowrap'>{label}</td>"
             f"<td style='white-space:nowrap'><b>{value}</b></td></tr>"
@@ -527,10 +566,9 @@ class Dashboard:
         self.readout.value = f"<table class='railnb-readout-table'>{body}</table>"
 
     def readout_rows(self) -> dict:
-        """The read-out as shown, {label: value}, the HTML tags stripped (tests, notebooks)."""
-        cells = re.findall(r"<td[^>]*>(.*?)</td>", self.readout.value)
-        text = [re.sub(r"<[^>]+>", "", c).strip() for c in cells]
-        return dict(zip(text[::2], text[1::2]))
+        """The read-out's rows as shown, {label: value}, their inline tags (bold, sub) left out: the
+        data :meth:`show_readout` was given (tests, notebooks)."""
+        return {_text(label): _text(value) for label, value in getattr(self, "_readout_data", [])}
 
     @cached_property
     def widget(self):

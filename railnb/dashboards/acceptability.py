@@ -400,8 +400,7 @@ class AcceptabilityDashboard(Dashboard):
             self.verdict_seconds = seconds
             before = self._limits()
             self.update()
-            changed = {ax: old for ax, old, new in zip(self.fig.axes, before, self._limits()) if old != new}
-            self.redraw(full=bool(changed), axes=changed)
+            self._redraw_changed(before)
 
     def _show_status(self, state):
         error = getattr(self, "verdict_error", "")

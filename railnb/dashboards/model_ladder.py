@@ -426,18 +426,9 @@ class ModelLadderDashboard(Dashboard):
             await asyncio.sleep(0.05)
         return self.beam
 
-    def _on_change(self, _change):
-        start = time.perf_counter()
-        before = self._limits()
-        self.update()
-        self._redraw_changed(before)
-        self.timings.append(time.perf_counter() - start)
+    def after_update(self):
+        """After each move: the beam model is current, or scheduled for the release."""
         self._beam_changed()
-
-    def _redraw_changed(self, before):
-        """Blit, or redraw the axes whose limits changed."""
-        changed = {ax: old for ax, old, new in zip(self.fig.axes, before, self._limits()) if old != new}
-        self.redraw(full=bool(changed), axes=changed)
 
     def _beam_changed(self):
         if self.beam_is_current():
@@ -483,12 +474,14 @@ class ModelLadderDashboard(Dashboard):
         self.beam_timings.append(result.seconds)
 
     def _accept(self, result):
-        """Show ``result``: the beam curves, the read-out, the limits; redraw what changed."""
-        self._set_beam(result)
-        before = self._limits()
-        self.update()
-        self._redraw_changed(before)
-        self._show_status()
+        """Show ``result``: the beam curves, the read-out, the limits; redraw what changed (under the
+        lock: a slider's thread may be drawing)."""
+        with self.lock:
+            self._set_beam(result)
+            before = self._limits()
+            self.update()
+            self._redraw_changed(before)
+            self._show_status()
 
     def _show_status(self, what=None):
         if what is None:

@@ -127,31 +127,16 @@ class RandomTrackDashboard(Dashboard):
         self._band_spectrum = DEFAULT_SPECTRUM
         super().__init__()
 
-    # -- several controls at once: one update, not one per control -------------------------------
-    _holding = False
-
+    # -- several controls at once: the spectrum first ----------------------------------------------
     def set(self, **values):
-        """Set controls by name (as :meth:`Dashboard.set`), then update and redraw once.
-
-        A new spectrum is set first, so that the band sliders take its range before any band
-        value given with it. Controls set to the values they have change nothing: no redraw,
-        as a slider set to its own value sends no event."""
-        before = self.values()
-        self._holding = True
-        try:
+        """Set controls by name (as :meth:`Dashboard.set`: one update and redraw), a new spectrum
+        first, so that the band sliders take its range before any band value given with it."""
+        with self.batch():
             if "spectrum" in values:
                 super().set(spectrum=values.pop("spectrum"))
                 self._sync_band()
             super().set(**values)
-        finally:
-            self._holding = False
-        if self.values() != before:
-            self._on_change(None)
         return self
-
-    def _on_change(self, change):
-        if not self._holding:
-            super()._on_change(change)
 
     def _sync_band(self):
         """After a change of spectrum: the band sliders take its valid band as their range and

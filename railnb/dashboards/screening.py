@@ -419,8 +419,7 @@ class ScreeningDashboard(Dashboard):
             self.verdict_seconds = seconds
             before = self._limits()
             self.update()
-            changed = {ax: old for ax, old, new in zip(self.fig.axes, before, self._limits()) if old != new}
-            self.redraw(full=bool(changed), axes=changed)
+            self._redraw_changed(before)
 
     def _show_status(self, state):
         error = getattr(self, "verdict_error", "")
