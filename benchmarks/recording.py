@@ -215,7 +215,7 @@ def bench_network(rec, quick=False):
             path.write_text("chainage,left,right\n" + "\n".join(f"{s:.2f},{a:.3f},{b:.3f}" for s, a, b in lines) + "\n")
             paths.append(path)
         read = {"chainage": "chainage", "left": "left", "right": "right"}
-        kwargs = dict(read=read, track_class=TRACK_CLASS, threshold=THRESHOLD)
+        kwargs = dict(read=read, track_class=TRACK_CLASS)  # the default threshold: what a user gets
         tables = {}
         start = time.perf_counter()
         tables["serial"] = screen_files(paths, SPEED, max_workers=1, **kwargs)[0]
@@ -229,8 +229,9 @@ def bench_network(rec, quick=False):
             out["dask"] = None
         else:
             with distributed.LocalCluster(n_workers=2, threads_per_worker=1, processes=True,
-                                          dashboard_address=None) as cluster, distributed.Client(cluster) as client:
+                                          dashboard_address=":0") as cluster, distributed.Client(cluster) as client:
                 client.run(_warm)  # each worker's imports and banks, once (as the main process's are): not timed
+                screen_files(paths[:2], SPEED, client=client, **kwargs)  # and the task's own first call: not timed
                 start = time.perf_counter()
                 tables["dask"] = screen_files(paths, SPEED, client=client, **kwargs)[0]
                 out["dask"] = time.perf_counter() - start

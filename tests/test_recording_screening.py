@@ -157,7 +157,7 @@ def test_many_files_on_a_dask_cluster_give_the_same_table(tmp_path):
     paths = [_write(r, tmp_path / f"l{i}.csv") for i, r in enumerate(recs)]
     read = {"chainage": ("km", None), "left": "left", "right": "right"}
     serial, _ = screen_files(paths, V, read=read, max_workers=1)
-    with distributed.LocalCluster(n_workers=2, threads_per_worker=1, processes=True, dashboard_address=None) as cluster, \
+    with distributed.LocalCluster(n_workers=2, threads_per_worker=1, processes=True, dashboard_address=":0") as cluster, \
             distributed.Client(cluster) as client:
         on_dask, _ = screen_files(paths, V, read=read, client=client)
     pd.testing.assert_frame_equal(serial.drop(columns=["consistent"]), on_dask.drop(columns=["consistent"]))
