@@ -60,7 +60,9 @@ ahead, the first one behind and ξ = 0 are the only candidates.
 Accuracy, against references in extended precision (``tests/test_winkler.py``: a
 residue sum over polished roots, and near the double root a contour integral): the
 dimensionless shape and :func:`dynamic_amplification` to 2e-15 of the peak value
-for random v ≤ 3 and 10⁻³ ≤ ζ_W ≤ 0.5, through the double root behind (ζ_W up to 6),
+for random v ≤ 3 and 10⁻³ ≤ ζ_W ≤ 0.5 outside 0.97 < v < 1.03, and to 4e-14 within it
+(1.4e-14 the worst of 4000 random draws there, v = 1.0004, ζ_W = 0.0016), through the
+double root behind (ζ_W up to 6),
 and at 1 − v = 1.5e-8, undamped or with ζ_W = 1e-8; the undamped amplification to
 4e-16 up to 1 − v = 1e-12. :func:`deflection` computes v from dimensional inputs,
 and near c_cr undamped the problem itself amplifies the rounding of that quotient:

@@ -405,8 +405,11 @@ class ScreeningDashboard(Dashboard):
         head += ("<b style='color:#0a6b0a'>acceptable: every criterion passes, each at its own level</b>"
                  if a.acceptable else
                  "<b style='color:#b00000'>not acceptable: fails " + html.escape("; ".join(a.failing)) + "</b>")
+        note = str(row["note"]) if row["note"] else ""
+        if a.model == "beam" and note.startswith("provisional"):  # the screen's note, now answered
+            note = "judged by the beam model" + note[len("provisional"):].split(";")[0]
         where = (f"The defect at {row['chainage'] / 1000:.3f} km ({row['rail']}), judged at λ = "
-                 f"{row['wavelength_used']:.3g} m" + (f" ({html.escape(str(row['note']))})" if row["note"] else ""))
+                 f"{row['wavelength_used']:.3g} m" + (f" ({html.escape(note)})" if note else ""))
         style = "font-size:90%" + (";opacity:0.55" if self.provisional else "")
         return (f"<div style='{style}'><p style='margin:0.2em 0'>{where}</p>{head}"
                 f"{report.verdict_table_html(a, compact=True)}</div>")
