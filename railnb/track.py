@@ -10,7 +10,13 @@ from it:
 * the share of the wheel load taken by one sleeper, Ā = ℓ / (2L) (Eq. 2);
 * the static deflection under the wheel, z = Q / (2 k L) = Q Ā / ρ;
 * the track's dynamic stiffness h_TRACK = 2 k L = ρ / Ā (Eq. 8);
-* the participating track mass m_TRACK = 2 m₀ L (Eq. 8).
+* the participating track mass m_TRACK = 2 m₀ L (Eq. 8);
+* the natural period of the unsprung mass on them, T_n (Section 4).
+
+:func:`track_model` runs the whole chain — layers → ρ_total (Eq. 3) → h_TRACK, m_TRACK
+(Eq. 8) → T_n — and returns one :class:`TrackModel`, the one record of the track under the
+wheel that the presets, the dashboards, the design functions and the model comparison read:
+it stores what the track is made of, and derives the rest as properties.
 
 Erratum
 -------
@@ -27,6 +33,8 @@ References
 
 from __future__ import annotations
 
+from typing import NamedTuple
+
 import numpy as np
 
 from ._validation import as_output, check
@@ -40,6 +48,8 @@ __all__ = [
     "dynamic_stiffness",
     "participating_mass",
     "natural_period",
+    "TrackModel",
+    "track_model",
 ]
 
 _SQRT8 = 2.0 * np.sqrt(2.0)
@@ -357,3 +367,118 @@ def natural_period(h, m_nsm, m_track):
     m_nsm = check("m_nsm", m_nsm, "kg", 0.0, low_open=True)
     m_track = check("m_track", m_track, "kg", 0.0)
     return as_output(2.0 * np.pi * np.sqrt((m_nsm + m_track) / h))
+
+
+class TrackModel(NamedTuple):
+    """The track under the wheel as the paper models it: what it is made of, and what follows.
+
+    Stores ρ_total, the rail (E, J), the sleeper spacing ℓ, the track mass per metre m₀,
+    the unsprung mass m_NSM and the damping ratio ζ; h_TRACK, m_TRACK, Ā, T_n and the masses
+    are derived from them on every read (properties), so that they cannot disagree. Built
+    by :func:`track_model` from the layers; scalars in, floats out; arrays broadcast.
+    """
+
+    #: ρ_total, the layers in series (Eq. 3). [N/m]
+    rho: object
+    #: Young's modulus of the rail. [Pa]
+    E: object
+    #: Second moment of area of the rail. [m⁴]
+    J: object
+    #: Sleeper spacing ℓ. [m]
+    spacing: object
+    #: Track mass per metre taking part in the motion. [kg/m]
+    m0: object
+    #: Non-suspended (unsprung) mass on the wheel. [kg]
+    m_nsm: object
+    #: ζ = Γ / (2√(h_TRACK M)), Eq. (5); 0 in the paper. [-]
+    damping_ratio: object = 0.0
+
+    @property
+    def h_track(self):
+        """h_TRACK by Eq. (8), :func:`dynamic_stiffness`. [N/m]"""
+        return dynamic_stiffness(self.E, self.J, self.rho, self.spacing)
+
+    @property
+    def m_track(self):
+        """m_TRACK by Eq. (8), :func:`participating_mass`. [kg]"""
+        return participating_mass(self.m0, self.E, self.J, self.rho, self.spacing)
+
+    @property
+    def reaction_ratio(self):
+        """Ā, the share of the wheel load on the sleeper under the wheel (Eq. 2). [-]"""
+        return static_reaction_ratio(self.E, self.J, self.rho, self.spacing)
+
+    @property
+    def characteristic_length(self):
+        """Zimmermann's L, :func:`characteristic_length`. [m]"""
+        return characteristic_length(self.E, self.J, self.rho, self.spacing)
+
+    @property
+    def moving_mass(self):
+        """M = m_NSM + m_TRACK. [kg]"""
+        return self.m_nsm + self.m_track
+
+    @property
+    def mass_ratio(self):
+        """m_NSM / M, the factor between y and z/α (Eq. 10). [-]"""
+        return self.m_nsm / self.moving_mass
+
+    @property
+    def natural_period(self):
+        """T_n, :func:`natural_period`. [s]"""
+        return natural_period(self.h_track, self.m_nsm, self.m_track)
+
+    @property
+    def damping(self):
+        """Γ = 2ζ√(h_TRACK M). [N·s/m]"""
+        return as_output(2.0 * self.damping_ratio * np.sqrt(self.h_track * self.moving_mass))
+
+
+def track_model(layers, E, J, spacing, m0, m_nsm, damping_ratio=0.0):
+    r"""The track under the wheel from its layers: ρ_total, h_TRACK, m_TRACK and T_n.
+
+    .. math:: \frac{1}{\rho_{total}} = \sum_i \frac{1}{\rho_i}, \quad
+              h_{TRACK} = 2\sqrt{2}\left(\frac{E J \rho_{total}^3}{\ell^3}\right)^{1/4}, \quad
+              m_{TRACK} = 2\sqrt{2}\, m_0 \left(\frac{E J \ell}{\rho_{total}}\right)^{1/4}, \quad
+              T_n = 2\pi \sqrt{\frac{m_{NSM} + m_{TRACK}}{h_{TRACK}}}
+
+    Parameters
+    ----------
+    layers : sequence of array_like
+        Layer stiffnesses per rail seat, in series (Eq. 3, :func:`total_stiffness`). [N/m]
+    E : array_like
+        Young's modulus of the rail. [Pa]
+    J : array_like
+        Second moment of area of the rail. [m⁴]
+    spacing : array_like
+        Sleeper spacing ℓ. [m]
+    m0 : array_like
+        Track mass per metre taking part in the motion. [kg/m]
+    m_nsm : array_like
+        Non-suspended (unsprung) mass on the wheel. [kg]
+    damping_ratio : array_like, optional
+        ζ of the track under the wheel, ≥ 0; 0 (default) in the paper. [-]
+
+    Returns
+    -------
+    TrackModel
+        ``rho``, ``E``, ``J``, ``spacing``, ``m0``, ``m_nsm``, ``damping_ratio`` as given
+        (ρ from the layers); ``h_track`` [N/m], ``m_track`` [kg], ``reaction_ratio`` [-],
+        ``natural_period`` [s], ``moving_mass`` [kg], ``mass_ratio`` [-] derived.
+
+    Examples
+    --------
+    Two layers that put ρ_total at the value matching the paper's h_TRACK = 8539.6 t/m
+    (1 t = 10 kN), with m₀ = 252.26 kg/m and m_NSM = 1 t:
+
+    >>> t = track_model([60.6816e6, 60.6816e6], 210e9, 3.06e-5, 0.6, 252.26, 1000.0)
+    >>> round(t.rho / 1e6, 4), round(t.h_track / 1e4, 1), round(t.m_track, 1), round(t.natural_period, 4)
+    (30.3408, 8539.6, 426.0, 0.0257)
+    """
+    rho = total_stiffness(layers)
+    E, J, _, spacing = _beam(E, J, rho, spacing)
+    m0 = check("m0", m0, "kg/m", 0.0)
+    m_nsm = check("m_nsm", m_nsm, "kg", 0.0, low_open=True)
+    damping_ratio = check("damping_ratio", damping_ratio, "-", 0.0)
+    return TrackModel(rho, as_output(E), as_output(J), as_output(spacing), as_output(m0), as_output(m_nsm),
+                      as_output(damping_ratio))

@@ -139,3 +139,49 @@ def test_bad_input_raises_value_error_naming_parameter(call, match):
 def test_non_numbers_raise_type_error(bad):
     with pytest.raises(TypeError, match="rho"):
         track.dynamic_stiffness(210e9, 3e-5, bad, 0.6)
+
+
+# -- the one chain: track_model -------------------------------------------------------------------
+
+
+def test_track_model_derives_every_quantity_by_the_functions():
+    # the record stores what the track is made of; each derived value is the function's own
+    t = track.track_model(CS.layers, CS.E, CS.J, CS.spacing, CS.m0, CS.m_nsm)
+    rho = track.total_stiffness(CS.layers)
+    assert t.rho == rho and (t.E, t.J, t.spacing, t.m0, t.m_nsm, t.damping_ratio) == (
+        CS.E, CS.J, CS.spacing, CS.m0, CS.m_nsm, 0.0)
+    assert t.h_track == track.dynamic_stiffness(CS.E, CS.J, rho, CS.spacing)
+    assert t.m_track == track.participating_mass(CS.m0, CS.E, CS.J, rho, CS.spacing)
+    assert t.reaction_ratio == track.static_reaction_ratio(CS.E, CS.J, rho, CS.spacing)
+    assert t.characteristic_length == track.characteristic_length(CS.E, CS.J, rho, CS.spacing)
+    assert t.natural_period == track.natural_period(t.h_track, CS.m_nsm, t.m_track)
+    assert t.moving_mass == CS.m_nsm + t.m_track and t.mass_ratio == CS.m_nsm / t.moving_mass
+    assert t.damping == 0.0 and t._replace(damping_ratio=0.1).damping == pytest.approx(
+        0.2 * np.sqrt(t.h_track * t.moving_mass), rel=1e-15)
+    # the paper's printed h_TRACK and m_TRACK, from the case study's layers (its rho and m0 were derived from them)
+    assert t.h_track == pytest.approx(CS.h_track, rel=1e-12) and t.m_track == pytest.approx(CS.m_track, rel=1e-12)
+    assert t.reaction_ratio == pytest.approx(t.rho / t.h_track, rel=1e-12)  # Ā = ρ/h_TRACK
+    assert all(isinstance(getattr(t, name), float) for name in (
+        "rho", "h_track", "m_track", "reaction_ratio", "natural_period", "moving_mass", "mass_ratio", "damping"))
+
+
+def test_track_model_broadcasts_layers_and_masses():
+    soft = np.array([0.5, 1.0, 2.0])
+    t = track.track_model([CS.layers[0], CS.layers[1], soft * CS.layers[2], soft * CS.layers[3]],
+                          CS.E, CS.J, CS.spacing, CS.m0, np.array([[800.0], [1200.0]]))
+    assert t.h_track.shape == (3,) and t.natural_period.shape == (2, 3) and t.mass_ratio.shape == (2, 3)
+    assert np.all(np.diff(t.h_track) > 0) and np.all(np.diff(t.m_track) < 0)  # stiffer: h up, m_TRACK down
+    assert np.all(np.diff(t.natural_period, axis=1) < 0) and np.all(t.natural_period[1] > t.natural_period[0])
+
+
+@pytest.mark.parametrize("kwargs, match", [
+    ({"m0": -1.0}, r"m0 \[kg/m\] must be a finite number in \[0, inf\); got -1\.0"),
+    ({"m_nsm": 0.0}, r"m_nsm \[kg\] must be a finite number in \(0, inf\); got 0\.0"),
+    ({"spacing": 0.0}, r"spacing \[m\] must be a finite number in \(0, inf\); got 0\.0"),
+    ({"damping_ratio": -0.1}, r"damping_ratio \[-\] must be a finite number in \[0, inf\); got -0\.1"),
+    ({"layers": [1e8, -1e8]}, r"layers\[1\] \[N/m\] must be a finite number in \(0, inf\)"),
+])
+def test_track_model_refuses_bad_input_by_name(kwargs, match):
+    args = dict(layers=CS.layers, E=CS.E, J=CS.J, spacing=CS.spacing, m0=CS.m0, m_nsm=CS.m_nsm) | kwargs
+    with pytest.raises(ValueError, match=match):
+        track.track_model(**args)
