@@ -53,19 +53,10 @@ __all__ = ["OneDof", "equivalent_one_dof", "with_track_mass", "one_dof_contact_f
            "SleeperRipple", "sleeper_ripple"]
 
 
-class OneDof(NamedTuple):
-    """The paper's model of a discrete track and wheel (:func:`equivalent_one_dof`)."""
-
-    h_track: float  #: [N/m]
-    m_track: float  #: [kg]
-    m_nsm: float  #: [kg]
-    damping_ratio: float  #: [-]
-    natural_period: float  #: [s]
-
-    @property
-    def damping(self) -> float:
-        """The track's damping Γ = 2ζ√(h_TRACK M), M = m_NSM + m_TRACK. [N·s/m]"""
-        return 2.0 * self.damping_ratio * math.sqrt(self.h_track * (self.m_nsm + self.m_track))
+#: The paper's model of a discrete track and wheel (:func:`equivalent_one_dof`): the one record of
+#: the track under the wheel, :class:`railnb.track.TrackModel`, with the damping of the track's
+#: pads and ballast.
+OneDof = track.TrackModel
 
 
 def equivalent_one_dof(track_, wheel):
@@ -103,20 +94,22 @@ def equivalent_one_dof(track_, wheel):
     if not isinstance(wheel, interaction.Wheel):
         raise TypeError(f"wheel must be a Wheel; got {type(wheel).__name__}")
     t = track_
-    rho = t.rho_total
-    h = float(track.dynamic_stiffness(t.E, t.J, rho, t.spacing))
-    m_track = float(track.participating_mass(t.smeared_mass, t.E, t.J, rho, t.spacing))
-    M = wheel.mass + m_track
+    # the pad (and sleeper) and the foundation in series: ρ_total, Eq. (3)
+    one = track.track_model([t.pad_stiffness, t.foundation_stiffness], t.E, t.J, t.spacing, t.smeared_mass,
+                            wheel.mass)
+    h, M = one.h_track, one.moving_mass
     w = math.sqrt(h / M)
     kp, kb = t.pad_stiffness + 1j * w * t.pad_damping, t.foundation_stiffness + 1j * w * t.foundation_damping
     c_eq = (kp * kb / (kp + kb)).imag / w
-    gamma = c_eq / float(track.static_reaction_ratio(t.E, t.J, rho, t.spacing))
-    zeta = gamma / (2 * math.sqrt(h * M))
-    return OneDof(h, m_track, wheel.mass, zeta, 2 * math.pi / w)
+    gamma = c_eq / one.reaction_ratio
+    return one._replace(damping_ratio=gamma / (2 * math.sqrt(h * M)))
 
 
 def with_track_mass(one_dof, m_track):
     """The same paper's model with another participating mass: h_TRACK and Γ kept.
+
+    The record's m₀ is scaled so that Eq. (8) gives ``m_track`` (ρ_total, the rail and the
+    spacing, and so h_TRACK, unchanged); ζ is set so that Γ stays.
 
     .. math:: T_n = 2\\pi\\sqrt{\\frac{m_{NSM} + m_{TRACK}}{h_{TRACK}}}, \\qquad
               \\zeta = \\frac{\\Gamma}{2\\sqrt{h_{TRACK}(m_{NSM} + m_{TRACK})}}
@@ -137,15 +130,17 @@ def with_track_mass(one_dof, m_track):
 
     Examples
     --------
-    >>> d = OneDof(85.396e6, 426.0, 1000.0, 0.17, 0.02568)
+    >>> from railnb.presets import CASE_STUDY
+    >>> d = CASE_STUDY.track_model._replace(damping_ratio=0.17)
     >>> half = with_track_mass(d, 213.0)
     >>> round(half.natural_period * 1e3, 2), round(half.damping / d.damping, 12)
     (23.68, 1.0)
     """
     m_track = float(check("m_track", m_track, "kg", 0.0))
-    M = one_dof.m_nsm + m_track
-    return one_dof._replace(m_track=m_track, natural_period=2.0 * math.pi * math.sqrt(M / one_dof.h_track),
-                            damping_ratio=one_dof.damping / (2.0 * math.sqrt(one_dof.h_track * M)))
+    d = one_dof
+    m0 = m_track / track.participating_mass(1.0, d.E, d.J, d.rho, d.spacing)  # m_TRACK = 2 m₀ L, Eq. (8)
+    M = d.m_nsm + m_track
+    return d._replace(m0=m0, damping_ratio=d.damping / (2.0 * math.sqrt(d.h_track * M)))
 
 
 def one_dof_contact_force(one_dof, speed, wavelength, sagitta, s):
@@ -182,7 +177,8 @@ def one_dof_contact_force(one_dof, speed, wavelength, sagitta, s):
     At the dip's start y = y' = 0: only the track mass's share of the wheel's inertia,
     P(0) = −(1 − r)·m_NSM·α·ω₁²/2 with ω₁ = 2πV/λ:
 
-    >>> d = OneDof(85.396e6, 426.0, 1000.0, 0.0, 0.02572)
+    >>> from railnb.presets import CASE_STUDY
+    >>> d = CASE_STUDY.track_model
     >>> round(float(one_dof_contact_force(d, 10.0, 60.0, 1e-2, 0.0)), 2)
     -1.64
     """
@@ -232,13 +228,14 @@ def one_dof_track_force(one_dof, speed, wavelength, sagitta, s):
     the track is h_TRACK·z = F₀·y(1, 2.5) = −F₀/5.25, 11.4 kN up for a 1 mm dip:
 
     >>> import math
-    >>> d = OneDof(85.396e6, 426.0, 1000.0, 0.0, 0.02572)
+    >>> from railnb.presets import CASE_STUDY
+    >>> d = CASE_STUDY.track_model
     >>> V = 300 / 3.6
     >>> lam = 2.5 * V * d.natural_period
     >>> F = float(one_dof_track_force(d, V, lam, 1e-3, lam))
     >>> f0 = 1e-3 * d.m_nsm * (2 * math.pi / d.natural_period) ** 2
     >>> round(F / 1e3, 2), round(F / f0 * 5.25, 9)
-    (-11.37, -1.0)
+    (-11.41, -1.0)
     """
     s, mu, n, f0 = _on_the_dip(one_dof, speed, wavelength, sagitta, s)
     out = f0 * defect.track_force(mu, n, one_dof.damping_ratio)

@@ -131,6 +131,22 @@ class CaseStudy:
         return track.natural_period(self.h_track, self.m_nsm, self.m_track)
 
     @property
+    def track_model(self) -> track.TrackModel:
+        """The track of :attr:`layers`, the rail, :attr:`m0` and :attr:`m_nsm` through the one chain,
+        :func:`railnb.track.track_model` (derived).
+
+        For the paper's case study its h_track and m_track are the printed ones to rounding (ρ and
+        m₀ were derived from them); for a :class:`Case` they are the case's own.
+
+        Examples
+        --------
+        >>> t = CASE_STUDY.track_model
+        >>> round(t.h_track / 1e4, 1), round(t.m_track, 1), abs(t.h_track / CASE_STUDY.h_track - 1) < 1e-12
+        (8539.6, 426.0, True)
+        """
+        return track.track_model(self.layers, self.E, self.J, self.spacing, self.m0, self.m_nsm)
+
+    @property
     def paper_extra_mass(self) -> float:
         """The moving mass the paper's T_n = 0.0307 s needs beyond m_NSM + m_TRACK at
         h_track, ≈ 613 kg (derived). [kg]
@@ -402,18 +418,33 @@ def _pick(kind, name):
 class Case(CaseStudy):
     """A case built from presets (:func:`build_case`): the attributes of :class:`CaseStudy`.
 
-    E, J, spacing, Q, h_track, m_track, m_nsm, rho, layers and m0 come from the choices
-    (h_track and m_track by Eq. 8 from the layers in series, Eq. 3); the properties
-    moving_mass, mass_ratio, natural_period and z_static follow as for the case study.
-    There is no printed value here: natural_period_paper is the computed T_n and
-    rho_zstatic is rho, so a dashboard's "paper" choice and z_static_paper coincide with
-    the consistent ones. :attr:`choices` names the presets, :attr:`sources` gives the
-    status and source of every stored value.
+    E, J, spacing, Q, m_nsm, layers and m0 come from the choices; rho, h_track and m_track
+    are not given but derived, once, from them through the one chain
+    (:attr:`track_model`: the layers in series, Eq. 3, then Eq. 8), so that no value of a
+    case can disagree with its layers (``dataclasses.replace`` of the layers derives them
+    again). The properties moving_mass, mass_ratio, natural_period and z_static follow as
+    for the case study. There is no printed value here: natural_period_paper is the
+    computed T_n and rho_zstatic is rho, so a dashboard's "paper" choice and z_static_paper
+    coincide with the consistent ones. :attr:`choices` names the presets, :attr:`sources`
+    gives the status and source of every stored value.
     """
 
+    # derived in __post_init__ from the fields above, never given
+    h_track: float = field(init=False)
+    m_track: float = field(init=False)
+    natural_period_paper: float = field(init=False)
+    rho_zstatic: float = field(init=False)
+    rho: float = field(init=False)
     choices: tuple = ()
     sources: MappingProxyType = field(default_factory=lambda: MappingProxyType({}), compare=False)
     sleeper_share: float = 1.0
+
+    def __post_init__(self):
+        t = self.track_model
+        derived = {"rho": t.rho, "rho_zstatic": t.rho, "h_track": t.h_track, "m_track": t.m_track,
+                   "natural_period_paper": t.natural_period}
+        for name, value in derived.items():
+            object.__setattr__(self, name, float(value))
 
     def as_dict(self) -> dict:
         """The stored values of the case, by the names of :class:`CaseStudy`."""
@@ -428,7 +459,8 @@ def build_case(rail="60E1", sleeper="concrete mono-block", pad="medium", ballast
               + \frac{1}{\rho_{ballast}} + \frac{1}{\rho_{subgrade}}, \qquad
               m_0 = m_{rail} + \mathrm{sleeper\ share}\cdot\frac{m_{sleeper}/2}{\ell},
 
-    and h_TRACK, m_TRACK by Eq. (8) from ρ, E, J, ℓ and m₀.
+    and h_TRACK, m_TRACK by Eq. (8) from ρ, E, J, ℓ and m₀ (:func:`railnb.track.track_model`, the
+    one chain: :attr:`Case.track_model`).
 
     Parameters
     ----------
@@ -474,11 +506,7 @@ def build_case(rail="60E1", sleeper="concrete mono-block", pad="medium", ballast
     share = float(_check_share(sleeper_share))
     layers = (p.stiffness.value, s.stiffness.value, b.stiffness.value, g.stiffness.value)
     E, J, spacing = r.E.value, r.J.value, s.spacing.value
-    rho = float(track.total_stiffness(layers))
     m0 = r.mass.value + share * s.mass_per_seat / spacing
-    h = float(track.dynamic_stiffness(E, J, rho, spacing))
-    m_track = float(track.participating_mass(m0, E, J, rho, spacing))
-    Tn = float(track.natural_period(h, v.m_nsm.value, m_track))
     # a value derived from others is no more certain than the least certain of them
     layer_values = (p.stiffness, s.stiffness, b.stiffness, g.stiffness)
     stiff = (*layer_values, r.E, r.J, s.spacing)
@@ -504,8 +532,7 @@ def build_case(rail="60E1", sleeper="concrete mono-block", pad="medium", ballast
                f"rail mass {r.mass.describe()}; sleeper mass {s.mass.describe()}"),
     }
     return Case(
-        E=E, J=J, spacing=spacing, Q=v.Q.value, h_track=h, m_track=m_track, m_nsm=v.m_nsm.value,
-        natural_period_paper=Tn, rho_zstatic=rho, rho=rho, layers=layers, m0=float(m0),
+        E=E, J=J, spacing=spacing, Q=v.Q.value, m_nsm=v.m_nsm.value, layers=layers, m0=float(m0),
         choices=(("rail", r.name), ("sleeper", s.name), ("pad", p.name), ("ballast", b.name),
                  ("subgrade", g.name), ("vehicle", v.name)),
         sources=MappingProxyType(sources), sleeper_share=share,

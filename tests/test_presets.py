@@ -101,6 +101,23 @@ def test_a_built_case_is_a_case_study_with_a_source_for_every_value():
     assert build_case() == c  # built the same way, the same case
 
 
+def test_a_built_cases_track_is_derived_from_its_layers_never_given():
+    """One chain: a Case's rho, h_track and m_track are its track_model's, and a case with other
+    layers derives them again; the paper's case study keeps its printed h_track and m_track."""
+    c = build_case(ballast="poor", vehicle="tram")
+    t = c.track_model
+    assert isinstance(t, track.TrackModel)
+    assert (c.rho, c.h_track, c.m_track, c.natural_period_paper) == (t.rho, t.h_track, t.m_track, t.natural_period)
+    assert c.natural_period == t.natural_period and c.mass_ratio == t.mass_ratio
+    with pytest.raises(TypeError):
+        presets.Case(h_track=1.0)  # derived, not a parameter
+    softer = dataclasses.replace(c, layers=(*c.layers[:3], 20e6))
+    assert softer.h_track == softer.track_model.h_track < c.h_track and softer.rho < c.rho
+    # the printed values stay as printed; the layers' chain gives them to rounding
+    assert CASE_STUDY.h_track == units.tf_per_m_to_n_per_m(8539.6, "paper") and CASE_STUDY.m_track == 426.0
+    assert CASE_STUDY.track_model.h_track == pytest.approx(CASE_STUDY.h_track, rel=1e-12)
+
+
 def test_sleeper_share_bounds_m0():
     rail = presets.RAILS["60E1"].mass.value
     assert build_case(sleeper_share=0.0).m0 == rail
