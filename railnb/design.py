@@ -67,7 +67,6 @@ from .presets import CASE_STUDY
 
 __all__ = [
     "ILLUSTRATIVE_CURVE",
-    "TrackProperties",
     "TotalLoad",
     "FORCES",
     "worst_frequency_ratio",
@@ -93,21 +92,6 @@ TABLE_N_MAX = 64.0
 #: The forces a load function can return: the wheel–rail contact force P or the force into
 #: the track F = h_TRACK·z (module docstring).
 FORCES = shock_spectrum.FORCES
-
-
-class TrackProperties(NamedTuple):
-    """What the wheel sees of a track built from layers (Eq. 3 and Eq. 8)."""
-
-    #: ρ_total of the layers in series. [N/m]
-    rho: object
-    #: Dynamic stiffness h_TRACK. [N/m]
-    h: object
-    #: Participating track mass m_TRACK. [kg]
-    m_track: object
-    #: Share Ā of the wheel load on the sleeper under the wheel. [-]
-    reaction_ratio: object
-    #: Natural period T_n with the given m_NSM. [s]
-    natural_period: object
 
 
 class TotalLoad(NamedTuple):
@@ -309,11 +293,12 @@ def _fast_peak(n):
 def track_properties(
     layers, m_nsm, m0=CASE_STUDY.m0, E=CASE_STUDY.E, J=CASE_STUDY.J, spacing=CASE_STUDY.spacing
 ):
-    """ρ_total, h_TRACK, m_TRACK, Ā and T_n of a track built from its layers.
+    """:func:`railnb.track.track_model` with the case study's rail, sleepers and m₀ as defaults.
 
-    .. math:: \\frac{1}{\\rho} = \\sum_i \\frac{1}{\\rho_i}, \\quad
-              h_{TRACK} = 2\\sqrt{2}\\left(\\frac{E J \\rho^3}{\\ell^3}\\right)^{1/4}, \\quad
-              m_{TRACK} = 2\\sqrt{2}\\, m_0 \\left(\\frac{E J \\ell}{\\rho}\\right)^{1/4}
+    A thin alias for the calls that vary only the layers and the unsprung mass (notebooks
+    01–08 and their tests): the one chain layers → ρ_total → h_TRACK, m_TRACK → T_n lives in
+    :func:`railnb.track.track_model`, whose floor is below the presets and so cannot default
+    to the case study.
 
     Parameters
     ----------
@@ -329,24 +314,19 @@ def track_properties(
 
     Returns
     -------
-    TrackProperties
-        ``rho`` [N/m], ``h`` [N/m], ``m_track`` [kg], ``reaction_ratio`` [-],
-        ``natural_period`` [s].
+    railnb.track.TrackModel
+        ``rho`` [N/m] and the derived ``h_track`` [N/m], ``m_track`` [kg],
+        ``reaction_ratio`` [-], ``natural_period`` [s], ``moving_mass`` [kg], ``mass_ratio`` [-].
 
     Examples
     --------
     The case study's layers give back its h_TRACK = 8539.6 t/m and m_TRACK = 0.426 t:
 
     >>> p = track_properties(CASE_STUDY.layers, CASE_STUDY.m_nsm)
-    >>> round(p.h / 1e4, 1), round(p.m_track, 1), round(p.reaction_ratio, 4)
+    >>> round(p.h_track / 1e4, 1), round(p.m_track, 1), round(p.reaction_ratio, 4)
     (8539.6, 426.0, 0.3553)
     """
-    rho = track.total_stiffness(layers)
-    h = track.dynamic_stiffness(E, J, rho, spacing)
-    m_track = track.participating_mass(m0, E, J, rho, spacing)
-    ratio = track.static_reaction_ratio(E, J, rho, spacing)
-    period = track.natural_period(h, m_nsm, m_track)
-    return TrackProperties(rho, h, m_track, ratio, period)
+    return track.track_model(layers, E, J, spacing, m0, m_nsm)
 
 
 # -- loads ------------------------------------------------------------------------------------

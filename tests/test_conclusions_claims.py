@@ -55,7 +55,7 @@ def test_answer_1_each_solid_curve_peaks_at_its_tracks_defect_resonance_speed(pr
     peaks = [SPEEDS_KMH[np.argmax(c["load"])] for c in probe.curves()]
     assert [round(v) for v in v_star] == [243, 315, 398] and all(abs(p - v) < 1.6 for p, v in zip(peaks, v_star))
     ts_soft = probe.tracks()[0]
-    c_soft = dynamics.peak_contact_force_increment(units.kmh_to_ms(KMH), 1.5, 1e-3, ts_soft.h, ts_soft.m_nsm,
+    c_soft = dynamics.peak_contact_force_increment(units.kmh_to_ms(KMH), 1.5, 1e-3, ts_soft.h_track, ts_soft.m_nsm,
                                                    ts_soft.m_track)
     top_c = KMH[np.argmax(c_soft)]
     low_c = KMH[np.argmin(np.where(KMH > top_c, c_soft, np.inf))]
@@ -113,10 +113,10 @@ def test_answer_4_where_more_unsprung_mass_lowers_a_curve(probe, n_grid):
         for i, ts in enumerate(probe.tracks()):
             curves = []
             for m in (1000.0, 2000.0):
-                n_ = dynamics.frequency_ratio(V, lam, track.natural_period(ts.h, m, ts.m_track))
+                n_ = dynamics.frequency_ratio(V, lam, track.natural_period(ts.h_track, m, ts.m_track))
                 curves.append({
-                    "load": dynamics.peak_track_force_increment(V, lam, 1e-3, ts.h, m, ts.m_track),
-                    "contact": dynamics.peak_contact_force_increment(V, lam, 1e-3, ts.h, m, ts.m_track),
+                    "load": dynamics.peak_track_force_increment(V, lam, 1e-3, ts.h_track, m, ts.m_track),
+                    "contact": dynamics.peak_contact_force_increment(V, lam, 1e-3, ts.h_track, m, ts.m_track),
                     "accel": m / (m + ts.m_track) * V**2 * defect.peak_acceleration_factor(n_)[0],  # ∝ |z''|max
                 })
             out.update({(i, k): intervals(KMH, curves[1][k] < curves[0][k]) for k in curves[0]})

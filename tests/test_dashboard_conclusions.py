@@ -39,11 +39,11 @@ def test_the_softer_and_stiffer_tracks_change_the_bed_layers_and_m_track_follows
             assert layers[layer] == pytest.approx(v[layer] * (scale if layer in BED_LAYERS else 1.0), rel=1e-15)
         p = design.track_properties([units.kn_per_mm_to_n_per_m(layers[k]) for k in LAYER_NAMES],
                                     units.tonne_to_kg(v["m_nsm"]), m0=300.0)
-        assert ts.h == pytest.approx(p.h, rel=1e-12)
+        assert ts.h_track == pytest.approx(p.h_track, rel=1e-12)
         assert ts.m_track == pytest.approx(p.m_track, rel=1e-12)
         assert ts.natural_period == pytest.approx(p.natural_period, rel=1e-12)
     soft, mid, stiff = tracks
-    assert soft.h < mid.h < stiff.h
+    assert soft.h_track < mid.h_track < stiff.h_track
     assert soft.m_track > mid.m_track > stiff.m_track  # m_TRACK ∝ ρ^(-1/4): not a fixed mass
     assert soft.natural_period > mid.natural_period > stiff.natural_period
     assert mid == _controls.track_state(v, CS)
@@ -55,7 +55,7 @@ def test_every_line_is_railnbs_physics(d):
     lam, alpha, Q = 3.0, 2e-3, 95e3
     V, Vc = units.kmh_to_ms(SPEEDS_KMH), units.kmh_to_ms(CONTACT_SPEEDS_KMH)
     for ts, line, contact, acc in zip(d.tracks(), d.lines, d.contact_lines, d.acc_lines):
-        args = (lam, alpha, ts.h, ts.m_nsm, ts.m_track)
+        args = (lam, alpha, ts.h_track, ts.m_nsm, ts.m_track)
         np.testing.assert_allclose(line.get_xdata(), SPEEDS_KMH)
         np.testing.assert_allclose(line.get_ydata(), 100 * dynamics.peak_track_force_increment(V, *args) / Q,
                                    rtol=1e-12)
@@ -70,19 +70,19 @@ def test_every_line_is_railnbs_physics(d):
     here = d.at_speed()
     V = units.kmh_to_ms(233.0)
     for ts, marker, h in zip(d.tracks(), d.markers, here):
-        F = dynamics.peak_track_force_increment(V, lam, alpha, ts.h, ts.m_nsm, ts.m_track)
-        P = dynamics.peak_contact_force_increment(V, lam, alpha, ts.h, ts.m_nsm, ts.m_track)
+        F = dynamics.peak_track_force_increment(V, lam, alpha, ts.h_track, ts.m_nsm, ts.m_track)
+        P = dynamics.peak_contact_force_increment(V, lam, alpha, ts.h_track, ts.m_nsm, ts.m_track)
         assert h["contact"] == pytest.approx(100 * P / Q, rel=1e-12)
-        assert h["z"] == pytest.approx(dynamics.peak_track_deflection(V, lam, alpha, ts.h, ts.m_nsm, ts.m_track),
+        assert h["z"] == pytest.approx(dynamics.peak_track_deflection(V, lam, alpha, ts.h_track, ts.m_nsm, ts.m_track),
                                        rel=1e-12)
         assert marker.get_xdata()[0] == 233.0
         assert marker.get_ydata()[0] == pytest.approx(100 * F / Q, rel=1e-12)
-        assert h["resonance"] == pytest.approx(units.ms_to_kmh(design.resonance_speed(lam, ts.h, ts.m_nsm,
+        assert h["resonance"] == pytest.approx(units.ms_to_kmh(design.resonance_speed(lam, ts.h_track, ts.m_nsm,
                                                                                      ts.m_track)), rel=1e-12)
     text = d.readout_rows()
     assert text["force into the track F_max/Q"] == " | ".join(f"{h['load']:.3g}" for h in here) + "\u2009%"
     assert text["contact force P_max/Q"] == " | ".join(f"{h['contact']:.3g}" for h in here) + "\u2009%"
-    assert text["h_TRACK (Eq. 8)"].startswith(" | ".join(f"{units.n_per_m_to_kn_per_mm(t.h):.3g}"
+    assert text["h_TRACK (Eq. 8)"].startswith(" | ".join(f"{units.n_per_m_to_kn_per_mm(t.h_track):.3g}"
                                                          for t in d.tracks()))
 
 
@@ -94,12 +94,12 @@ def test_the_force_into_the_track_peaks_at_the_defect_resonance_speed_the_contac
     step = SPEEDS_KMH[1] - SPEEDS_KMH[0]
     for c in d.curves():
         ts = c["track"]
-        v_star = units.ms_to_kmh(design.resonance_speed(1.5, ts.h, ts.m_nsm, ts.m_track))
+        v_star = units.ms_to_kmh(design.resonance_speed(1.5, ts.h_track, ts.m_nsm, ts.m_track))
         if SPEEDS_KMH[0] < v_star < SPEEDS_KMH[-1]:
             assert abs(SPEEDS_KMH[np.argmax(c["load"])] - v_star) <= step
     soft = d.curves()[VARIANTS.index("softer")]
     ts = soft["track"]
-    v_star = units.ms_to_kmh(design.resonance_speed(1.5, ts.h, ts.m_nsm, ts.m_track))
+    v_star = units.ms_to_kmh(design.resonance_speed(1.5, ts.h_track, ts.m_nsm, ts.m_track))
     contact = soft["contact"]
     top, low = int(np.argmax(contact)), int(np.argmin(contact[CONTACT_SPEEDS_KMH > v_star]))
     low += int(np.sum(CONTACT_SPEEDS_KMH <= v_star))
@@ -167,8 +167,8 @@ def test_export_names_both_forces(d):
 
 def test_natural_period_is_from_the_layers_and_masses(d):
     ts = d.tracks()[1]
-    assert ts.natural_period == pytest.approx(track.natural_period(ts.h, ts.m_nsm, ts.m_track), rel=1e-12)
-    assert ts.h == pytest.approx(CS.h_track, rel=1e-9) and ts.m_track == pytest.approx(CS.m_track, rel=1e-9)
+    assert ts.natural_period == pytest.approx(track.natural_period(ts.h_track, ts.m_nsm, ts.m_track), rel=1e-12)
+    assert ts.h_track == pytest.approx(CS.h_track, rel=1e-9) and ts.m_track == pytest.approx(CS.m_track, rel=1e-9)
 
 
 def test_labels_say_which_force_and_which_acceleration(d):

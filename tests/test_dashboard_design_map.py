@@ -44,26 +44,26 @@ def test_map_line_marker_and_loads_are_the_physics(dash, values):
     lam = dash.wavelength[:, None]
     alpha = v["sagitta"] * 1e-3
     Q = v["Q"] * 1e3
-    fast = design.force_ratio(V, lam, alpha, Q, trk.h, v["m_nsm"] * 1e3, trk.m_track, "track", fast=True)
+    fast = design.force_ratio(V, lam, alpha, Q, trk.h_track, v["m_nsm"] * 1e3, trk.m_track, "track", fast=True)
     np.testing.assert_allclose(dash.percent, 100 * fast, rtol=1e-10)
     # The fast map against the exact peak on a 20 × 20 subsample: the table's error.
     sub = (slice(None, None, 20), slice(None, None, 20))
-    exact = design.force_ratio(V[:, ::20], lam[::20], alpha, Q, trk.h, v["m_nsm"] * 1e3, trk.m_track, "track")
-    scale = alpha * trk.h * (v["m_nsm"] * 1e3) / (v["m_nsm"] * 1e3 + trk.m_track) / Q
+    exact = design.force_ratio(V[:, ::20], lam[::20], alpha, Q, trk.h_track, v["m_nsm"] * 1e3, trk.m_track, "track")
+    scale = alpha * trk.h_track * (v["m_nsm"] * 1e3) / (v["m_nsm"] * 1e3 + trk.m_track) / Q
     assert np.abs(dash.percent[sub] / 100 - exact).max() < 1e-5 * scale
 
-    v_star = design.resonance_speed(dash.wavelength, trk.h, v["m_nsm"] * 1e3, trk.m_track) * 3.6
+    v_star = design.resonance_speed(dash.wavelength, trk.h_track, v["m_nsm"] * 1e3, trk.m_track) * 3.6
     np.testing.assert_allclose(dash.critical.get_xdata(), v_star, rtol=1e-12)
     assert dash.marker.get_xdata()[0] == v["speed"] and dash.marker.get_ydata()[0] == v["wavelength"]
 
     parts = design.total_wheel_load(dash.load_speed_kmh / 3.6, v["wavelength"], alpha, Q,
-                                    trk.h, v["m_nsm"] * 1e3, trk.m_track,
+                                    trk.h_track, v["m_nsm"] * 1e3, trk.m_track,
                                     cant_deficiency=v["cant_deficiency"] * 1e-3, force="track")
     np.testing.assert_allclose(dash.total_line.get_ydata(), parts.total / 1e3, rtol=1e-12)
     np.testing.assert_allclose(dash.sleeper_line.get_ydata(),
                                trk.reaction_ratio * parts.total / 1e3, rtol=1e-12)
     contact = design.total_wheel_load(CONTACT_SPEEDS_KMH / 3.6, v["wavelength"], alpha, Q,
-                                      trk.h, v["m_nsm"] * 1e3, trk.m_track,
+                                      trk.h_track, v["m_nsm"] * 1e3, trk.m_track,
                                       cant_deficiency=v["cant_deficiency"] * 1e-3, force="contact")
     np.testing.assert_allclose(dash.contact_line.get_ydata(), contact.total / 1e3, rtol=1e-12)
     semi_top = dash.semi_fill.get_paths()[0].vertices[:, 1].max()
@@ -141,7 +141,7 @@ def test_loads_are_the_passages_largest_on_the_outer_wheel(dash):
              **{name: units.n_per_m_to_kn_per_mm(x) for name, x in zip(LAYER_NAMES, CASE_STUDY.layers)})
     ts = dash.track()
     on_dip = float(dash.ratio_at(ts, "contact")) * 112.5e3
-    passage = design.total_wheel_load(300 / 3.6, 1.5, 1e-3, 112.5e3, ts.h, ts.m_nsm, ts.m_track,
+    passage = design.total_wheel_load(300 / 3.6, 1.5, 1e-3, 112.5e3, ts.h_track, ts.m_nsm, ts.m_track,
                                       cant_deficiency=0.1).dynamic
     assert round(1 - on_dip / passage, 2) == 0.28
     assert "on the dip (the map) / over the passage" in dash.readout.value and "outer wheel" in dash.readout.value

@@ -24,12 +24,12 @@ def test_the_track_comes_from_the_layers_and_masses(eom):
     v = eom.values()
     p = design.track_properties([units.kn_per_mm_to_n_per_m(v[k]) for k in LAYER_NAMES], 1800.0, m0=400.0)
     V, lam, a, zeta, h, m_nsm, m_track = eom.args()
-    assert h == pytest.approx(float(p.h), rel=1e-12)
+    assert h == pytest.approx(float(p.h_track), rel=1e-12)
     assert m_track == pytest.approx(float(p.m_track), rel=1e-12)
     assert m_nsm == 1800.0 and a == units.mm_to_m(v["sagitta"]) / 2
     rows = eom.readout_rows()
     assert rows["h_TRACK | m_TRACK (Eq. 8)"] == (
-        f"{_controls.fmt(units.n_per_m_to_kn_per_mm(p.h), 'kN/mm')} | {_controls.fmt(units.kg_to_tonne(p.m_track), 't')}")
+        f"{_controls.fmt(units.n_per_m_to_kn_per_mm(p.h_track), 'kN/mm')} | {_controls.fmt(units.kg_to_tonne(p.m_track), 't')}")
     assert rows["T_n = 2π√(M/h_TRACK)"] == _controls.fmt(1e3 * p.natural_period, "ms")
 
 

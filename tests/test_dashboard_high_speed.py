@@ -30,10 +30,10 @@ def physics(dash):
     V, lam = units.kmh_to_ms(v["speed"]), v["wavelength"]
     t = dash.live.get_xdata() * lam / V
     alpha, Q = units.mm_to_m(v["sagitta"]), units.kn_to_n(v["Q"])
-    per_mm = (V, lam, 1e-3, ts.h, m_nsm, m_moving)
-    at = (V, lam, alpha, ts.h, m_nsm, m_moving)
+    per_mm = (V, lam, 1e-3, ts.h_track, m_nsm, m_moving)
+    at = (V, lam, alpha, ts.h_track, m_nsm, m_moving)
     return {
-        "Tn": track.natural_period(ts.h, m_nsm, m_moving),
+        "Tn": track.natural_period(ts.h_track, m_nsm, m_moving),
         "accel": M / m_nsm / units.G * dynamics.track_acceleration(t, *per_mm),
         "wheel": M / m_nsm / units.G * dynamics.wheel_acceleration(t, *per_mm),
         "load": 100 * dynamics.track_force_increment(t, *at) / Q,
@@ -83,7 +83,7 @@ def test_the_papers_period_is_an_extra_mass_that_follows_the_track(d):
     s = d.state()
     ts = s["track"]
     assert s["m_moving"] - ts.m_track == pytest.approx(CS.paper_extra_mass, rel=1e-12)
-    assert s["Tn"] == pytest.approx(track.natural_period(ts.h, ts.m_nsm, ts.m_track + CS.paper_extra_mass),
+    assert s["Tn"] == pytest.approx(track.natural_period(ts.h_track, ts.m_nsm, ts.m_track + CS.paper_extra_mass),
                                     rel=1e-12)
     assert abs(s["Tn"] - CS.natural_period_paper) > 1e-3  # not 0.0307 s whatever the track
     assert s["ratio"] == pytest.approx(ts.m_nsm / (ts.m_nsm + ts.m_track + CS.paper_extra_mass), rel=1e-12)
@@ -98,17 +98,17 @@ def test_doubling_h_in_the_papers_mode_moves_n_instead_of_doubling_the_force():
     ts = _controls.track_state({name: control.value for name, control in sliders.items()})
     m_nsm, m_moving = moving_masses(ts, True)
     V, lam, alpha = units.kmh_to_ms(300.0), 5.35, 1e-3
-    F1 = dynamics.peak_track_force_increment(V, lam, alpha, ts.h, m_nsm, m_moving)
-    F2 = dynamics.peak_track_force_increment(V, lam, alpha, 2 * ts.h, m_nsm, m_moving)
-    n1 = lam / V / track.natural_period(ts.h, m_nsm, m_moving)
-    n2 = lam / V / track.natural_period(2 * ts.h, m_nsm, m_moving)
+    F1 = dynamics.peak_track_force_increment(V, lam, alpha, ts.h_track, m_nsm, m_moving)
+    F2 = dynamics.peak_track_force_increment(V, lam, alpha, 2 * ts.h_track, m_nsm, m_moving)
+    n1 = lam / V / track.natural_period(ts.h_track, m_nsm, m_moving)
+    n2 = lam / V / track.natural_period(2 * ts.h_track, m_nsm, m_moving)
     assert n1 == pytest.approx(2.5 * CS.natural_period / CS.natural_period_paper, rel=2e-3)  # ≈ 2.09
     assert n2 == pytest.approx(np.sqrt(2) * n1, rel=1e-12)
     ratio = F2 / F1
     assert ratio == pytest.approx(2 * defect.peak_response(n2)[0] / defect.peak_response(n1)[0], rel=1e-12)
     assert ratio < 1.0  # the force into the track falls: n moves away from n*
     # the same n, √2 faster: the force doubles (F = α m_NSM ω_n² ŷ(n), ω_n² ∝ h)
-    F2_same_n = dynamics.peak_track_force_increment(np.sqrt(2) * V, lam, alpha, 2 * ts.h, m_nsm, m_moving)
+    F2_same_n = dynamics.peak_track_force_increment(np.sqrt(2) * V, lam, alpha, 2 * ts.h_track, m_nsm, m_moving)
     assert F2_same_n / F1 == pytest.approx(2.0, rel=1e-12)
 
 
@@ -120,10 +120,10 @@ def test_doubling_the_stiffness_through_the_layers_moves_the_papers_period(d):
     factor = 2 ** (4 / 3)
     d.set(**{name: d.controls[name].value * factor for name in ("rail_pad", "sleeper", "ballast", "subgrade")})
     after = d.state()
-    h_ratio = after["track"].h / before["track"].h
+    h_ratio = after["track"].h_track / before["track"].h_track
     assert h_ratio == pytest.approx(2.0, rel=0.01)  # the sliders' grid rounds the layers a little
     assert after["Tn"] == pytest.approx(
-        track.natural_period(after["track"].h, after["m_nsm"], after["track"].m_track + CS.paper_extra_mass))
+        track.natural_period(after["track"].h_track, after["m_nsm"], after["track"].m_track + CS.paper_extra_mass))
     assert after["n"] / before["n"] == pytest.approx(before["Tn"] / after["Tn"], rel=1e-12)
     assert after["n"] > 1.3 * before["n"]
     assert after["F_max"] / before["F_max"] < 1.0
@@ -135,7 +135,7 @@ def test_defaults_reproduce_the_case_study_as_printed_and_consistently(d):
     the force into the track 9.29 % (the paper's conclusion: 9.24 %) and the contact force 7.6 %."""
     s = d.state()
     assert s["n"] == pytest.approx(2.5, abs=1e-3)
-    assert s["track"].h == pytest.approx(CS.h_track, rel=1e-9)  # the layers give the paper's h_TRACK
+    assert s["track"].h_track == pytest.approx(CS.h_track, rel=1e-9)  # the layers give the paper's h_TRACK
     text = d.readout_rows()
     z = units.m_to_mm(abs(s["z_end"]))
     assert z == pytest.approx(0.133, abs=1e-3)  # paper, Section 5

@@ -24,7 +24,7 @@ def test_readout_in_mm_is_the_physics(fig1):
     v = fig1.values()
     p = design.track_properties([units.kn_per_mm_to_n_per_m(v[k]) for k in LAYER_NAMES], 1300.0, m0=350.0)
     V = units.kmh_to_ms(250.0)
-    h, m, mt = float(p.h), 1300.0, float(p.m_track)
+    h, m, mt = float(p.h_track), 1300.0, float(p.m_track)
     rows = fig1.readout_rows()
     z_max = dynamics.peak_track_deflection(V, 3.0, 2e-3, h, m, mt)
     assert rows["track z_max = α·(m_NSM/M)·max y"] == _controls.fmt(units.m_to_mm(z_max), "mm")
@@ -49,7 +49,7 @@ def test_wheel_curve_on_request_is_the_wheel_displacement(fig1):
     s = fig1.state()
     ts = s["track"]
     x, shown = fig1.wheel.get_data()
-    expected = dynamics.wheel_displacement(x * s["T1"], s["V"], 1.45, s["alpha"], ts.h, ts.m_nsm, ts.m_track)
+    expected = dynamics.wheel_displacement(x * s["T1"], s["V"], 1.45, s["alpha"], ts.h_track, ts.m_nsm, ts.m_track)
     np.testing.assert_allclose(shown, expected / (s["alpha"] * ts.mass_ratio), rtol=1e-12)
     # its difference from y is the dip, (M/m_NSM)·η/α
     dip = 0.5 * (1 - np.cos(2 * np.pi * x)) / ts.mass_ratio
@@ -64,7 +64,7 @@ def test_wheel_curve_on_request_is_the_wheel_displacement(fig1):
 def test_worst_wavelength_on_the_slider_grid(fig1):
     """Notebook 03's prompt: at 300 km/h the grid's 1.45 m is the nearest to λ* = n*·V·T_n."""
     ts = fig1.state()["track"]
-    lam_star = design.worst_wavelength(units.kmh_to_ms(300.0), ts.h, ts.m_nsm, ts.m_track)
+    lam_star = design.worst_wavelength(units.kmh_to_ms(300.0), ts.h_track, ts.m_nsm, ts.m_track)
     control = fig1.controls["wavelength"]
     grid = control.min + control.step * np.round((np.array([1.40, 1.45]) - control.min) / control.step)
     peaks = []

@@ -33,7 +33,7 @@ def physics(v):
     n = v["wavelength"] / V / trk.natural_period
     m = v["m_nsm"] * 1e3
     r = m / (m + trk.m_track)
-    return trk, V, n, r, v["sagitta"] * 1e-3 * trk.h * r
+    return trk, V, n, r, v["sagitta"] * 1e-3 * trk.h_track * r
 
 
 def test_controls_track_and_wheel(dash):
@@ -49,7 +49,7 @@ def test_case_study_preset(dash):
     dash.set(**CASE, speed=300.0, wavelength=5.35, damping=0.05)
     s = dash.state()
     assert s["Tn"] == pytest.approx(CASE_STUDY.natural_period, rel=1e-6)
-    assert s["track"].h == pytest.approx(CASE_STUDY.h_track, rel=1e-9)
+    assert s["track"].h_track == pytest.approx(CASE_STUDY.h_track, rel=1e-9)
     assert "h_TRACK" in dash.readout.value and "m_TRACK" in dash.readout.value and "T_n" in dash.readout.value
 
 
@@ -100,7 +100,7 @@ def test_plotted_curves_are_the_physics(dash, values):
     assert dash.residual.get_ydata()[0] == pytest.approx(res.max)
     assert dash.n_line.get_xdata()[0] == pytest.approx(min(max(n, 0.1), 10.0))
     assert dash.contact_n_line.get_xdata()[0] == dash.n_line.get_xdata()[0]
-    lift = design.contact_loss_sagitta(V, v["wavelength"], v["Q"] * 1e3, trk.h, v["m_nsm"] * 1e3, trk.m_track, zeta)
+    lift = design.contact_loss_sagitta(V, v["wavelength"], v["Q"] * 1e3, trk.h_track, v["m_nsm"] * 1e3, trk.m_track, zeta)
     assert dash.state()["lift_sagitta"] == pytest.approx(lift, rel=1e-12)
 
 

@@ -27,7 +27,7 @@ def dash():
 def physics_track(v):
     """h_TRACK, m_NSM, m_TRACK of the slider values, by railnb.design (not the dashboard)."""
     trk = design.track_properties([v[name] * 1e6 for name in LAYER_NAMES], v["m_nsm"] * 1e3, m0=v["m0"])
-    return trk.h, v["m_nsm"] * 1e3, trk.m_track
+    return trk.h_track, v["m_nsm"] * 1e3, trk.m_track
 
 
 def _set(dash, **values):

@@ -26,15 +26,15 @@ def test_one_track_one_vehicle_from_layers_and_masses(static):
     layers = [units.kn_per_mm_to_n_per_m(v[k]) for k in LAYER_NAMES]
     p = design.track_properties(layers, 1600.0, m0=300.0, E=200e9, J=2345e-8, spacing=0.65)
     s = static.state()
-    assert s["h"] == pytest.approx(float(p.h), rel=1e-12)
+    assert s["h"] == pytest.approx(float(p.h_track), rel=1e-12)
     assert s["m_track"] == pytest.approx(float(p.m_track), rel=1e-12)
     assert s["Tn"] == pytest.approx(float(p.natural_period), rel=1e-12)
     assert s["A"] == pytest.approx(float(p.reaction_ratio), rel=1e-12)
     rows = static.readout_rows()
-    assert rows["h_TRACK (Eq. 8)"] == _controls.fmt(units.n_per_m_to_kn_per_mm(p.h), "kN/mm")
+    assert rows["h_TRACK (Eq. 8)"] == _controls.fmt(units.n_per_m_to_kn_per_mm(p.h_track), "kN/mm")
     assert rows["m_TRACK (Eq. 8)"] == _controls.fmt(units.kg_to_tonne(p.m_track), "t")
     assert rows["T_n = 2π√(M/h_TRACK)"] == _controls.fmt(1e3 * p.natural_period, "ms")
-    assert static.state()["z_static"] == pytest.approx(units.kn_to_n(v["Q"]) / p.h, rel=1e-12)
+    assert static.state()["z_static"] == pytest.approx(units.kn_to_n(v["Q"]) / p.h_track, rel=1e-12)
 
 
 def test_unsprung_mass_changes_only_the_natural_period(static):

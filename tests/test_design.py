@@ -180,9 +180,9 @@ def test_contact_loss_sagitta_is_where_q_plus_p_reaches_zero(V_kmh, lam, zeta):
 def test_sleeper_reaction_through_reaction_ratio():
     props = design.track_properties(C.layers, C.m_nsm)
     assert props.rho == pytest.approx(C.rho, rel=1e-12)
-    assert props.h == pytest.approx(C.h_track, rel=1e-12)
+    assert props.h_track == pytest.approx(C.h_track, rel=1e-12)
     assert props.m_track == pytest.approx(C.m_track, rel=1e-12)
-    assert props.reaction_ratio == pytest.approx(props.rho / props.h, rel=1e-12)  # Ā = ρ/h
+    assert props.reaction_ratio == pytest.approx(props.rho / props.h_track, rel=1e-12)  # Ā = ρ/h
     assert props.natural_period == pytest.approx(C.natural_period, rel=1e-12)
     assert design.sleeper_reaction(200e3, props.reaction_ratio) == pytest.approx(
         200e3 * track.static_reaction_ratio(C.E, C.J, C.rho, C.spacing)

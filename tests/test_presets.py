@@ -176,7 +176,7 @@ def test_every_dashboard_starts_from_a_built_case(cls):
         if "rail_pad" in v:  # the layers and m0 are the case's, and give its track back
             state = _controls.track_state(v, c)
             assert state.rho == pytest.approx(c.rho, rel=1e-9)
-            assert state.h == pytest.approx(c.h_track, rel=1e-9)
+            assert state.h_track == pytest.approx(c.h_track, rel=1e-9)
             assert state.m_track == pytest.approx(c.m_track, rel=1e-9)
         if "h" in v:
             assert v["h"] == pytest.approx(units.n_per_m_to_kn_per_mm(c.h_track))

@@ -2,7 +2,7 @@
 
 Each builder returns a dict name → slider with the preset's value; :func:`track_state`
 turns the values of the layer and mass sliders into the SI track that the physics
-functions take. Ranges:
+functions take (:class:`railnb.track.TrackModel`). Ranges:
 
 * speed 20–400 km/h (from a shunting yard to beyond today's fastest service);
 * wavelength 1–60 m (the paper's "long-wavelength" defects are metres to tens of m);
@@ -13,8 +13,6 @@ functions take. Ranges:
 """
 
 from __future__ import annotations
-
-from dataclasses import dataclass
 
 import numpy as np
 
@@ -34,7 +32,6 @@ __all__ = [
     "wheel_load_slider",
     "m0_slider",
     "stiffness_mass_sliders",
-    "TrackState",
     "track_state",
 ]
 
@@ -114,37 +111,19 @@ def mass_sliders(case=CASE_STUDY):
     }
 
 
-@dataclass(frozen=True)
-class TrackState:
-    """The SI track that a set of slider values describes."""
-
-    rho: float  #: ρ_total, Eq. (3). [N/m]
-    h: float  #: h_TRACK, Eq. (8). [N/m]
-    m_track: float  #: m_TRACK, Eq. (8). [kg]
-    m_nsm: float  #: m_NSM. [kg]
-    natural_period: float  #: T_n. [s]
-
-    @property
-    def mass_ratio(self):
-        """m_NSM / (m_NSM + m_TRACK). [-]"""
-        return self.m_nsm / (self.m_nsm + self.m_track)
-
-
 def track_state(values, case=CASE_STUDY):
-    """ρ_total, h_TRACK, m_TRACK, m_NSM and T_n from layer and mass slider values.
+    """The track of the layer and mass slider values: :func:`railnb.track.track_model` in SI.
 
-    The rail (E, J) and sleeper spacing are the case study's unless ``values`` has
-    ``E`` [GPa], ``J`` [cm⁴] or ``spacing`` [m].
+    The layers come in kN/mm, m_NSM in t (the case's if ``values`` has none), m₀ in kg/m; the
+    rail (E, J) and sleeper spacing are the case's unless ``values`` has ``E`` [GPa], ``J``
+    [cm⁴] or ``spacing`` [m]. Returns :class:`railnb.track.TrackModel`.
     """
     E = values.get("E", case.E * 1e-9) * 1e9
     J = values.get("J", case.J * 1e8) * 1e-8
     spacing = values.get("spacing", case.spacing)
-    rho = track.total_stiffness([units.kn_per_mm_to_n_per_m(values[name]) for name in LAYER_NAMES])
-    h = track.dynamic_stiffness(E, J, rho, spacing)
-    m_track = track.participating_mass(values["m0"], E, J, rho, spacing)
+    layers = [units.kn_per_mm_to_n_per_m(values[name]) for name in LAYER_NAMES]
     m_nsm = units.tonne_to_kg(values.get("m_nsm", units.kg_to_tonne(case.m_nsm)))
-    Tn = track.natural_period(h, m_nsm, m_track)
-    return TrackState(float(rho), float(h), float(m_track), float(m_nsm), float(Tn))
+    return track.track_model(layers, E, J, spacing, values["m0"], m_nsm)
 
 
 def fmt(value, unit="", digits=4):

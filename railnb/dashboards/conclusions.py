@@ -56,10 +56,10 @@ def variant_values(values, variant):
 
 
 def _columns(tracks):
-    """h, m_NSM, m_TRACK, T_n and m_NSM/M of the tracks as columns (shape (3, 1)), to broadcast
+    """h_TRACK, m_NSM, m_TRACK, T_n and m_NSM/M of the tracks as columns (shape (3, 1)), to broadcast
     against the speeds."""
     return tuple(np.array([[getattr(t, k)] for t in tracks])
-                 for k in ("h", "m_nsm", "m_track", "natural_period", "mass_ratio"))
+                 for k in ("h_track", "m_nsm", "m_track", "natural_period", "mass_ratio"))
 
 
 class ConclusionsDashboard(Dashboard):
@@ -135,7 +135,7 @@ class ConclusionsDashboard(Dashboard):
 
     # -- the physics --------------------------------------------------------------------------
     def tracks(self):
-        """The three tracks (softer, as set, stiffer) as :class:`~._controls.TrackState`."""
+        """The three tracks (softer, as set, stiffer) as :class:`railnb.track.TrackModel`."""
         v = self.values()
         return [track_state(variant_values(v, name), self.case) for name in VARIANTS]
 
@@ -228,7 +228,7 @@ class ConclusionsDashboard(Dashboard):
             *[(f"{name} ρ [kN/mm]", " | ".join(f"{variant_values(v, t)[name]:.4g}" for t in VARIANTS))
               for name in BED_LAYERS],
             row("ρ_total (Eq. 3)", [units.n_per_m_to_kn_per_mm(t.rho) for t in tracks], "kN/mm"),
-            row("h_TRACK (Eq. 8)", [units.n_per_m_to_kn_per_mm(t.h) for t in tracks], "kN/mm"),
+            row("h_TRACK (Eq. 8)", [units.n_per_m_to_kn_per_mm(t.h_track) for t in tracks], "kN/mm"),
             row("m_TRACK (Eq. 8)", [units.kg_to_tonne(t.m_track) for t in tracks], "t"),
             row("T_n", [1e3 * t.natural_period for t in tracks], "ms"),
             row("defect resonance speed V*", [h["resonance"] for h in here], "km/h", 4),

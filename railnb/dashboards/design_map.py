@@ -180,7 +180,7 @@ class DesignMapDashboard(Dashboard):
         v = self.values()
         n = self._ratio / ts.natural_period
         n = np.minimum(n, design.defect.N_MAX)  # beyond, ŷ < 1e-6: the table's envelope
-        scale = units.mm_to_m(v["sagitta"]) * ts.h * ts.mass_ratio / units.kn_to_n(v["Q"])
+        scale = units.mm_to_m(v["sagitta"]) * ts.h_track * ts.mass_ratio / units.kn_to_n(v["Q"])
         return scale * design.fast_peak_response(n)
 
     def total_load(self, ts=None, force="track"):
@@ -193,7 +193,7 @@ class DesignMapDashboard(Dashboard):
         # total_wheel_load's sum, with its one costly part, the passage's peaks per sagitta, kept by
         # the track and λ: the sagitta, Q and I only scale and shift it (the tests hold the two equal)
         per = self._per_sagitta((ts, v["wavelength"], force), lambda: design.passage_force_per_sagitta(
-            units.kmh_to_ms(speeds), v["wavelength"], ts.h, ts.m_nsm, ts.m_track, force))
+            units.kmh_to_ms(speeds), v["wavelength"], ts.h_track, ts.m_nsm, ts.m_track, force))
         Q = units.kn_to_n(v["Q"])
         semi = loads.semi_static_load(Q, units.mm_to_m(v["cant_deficiency"]), design.ILLUSTRATIVE_CURVE["h_cg"],
                                       design.ILLUSTRATIVE_CURVE["gauge"])
@@ -237,7 +237,7 @@ class DesignMapDashboard(Dashboard):
         quantity. [-]"""
         v = self.values()
         return design.force_ratio(units.kmh_to_ms(v["speed"]), v["wavelength"], units.mm_to_m(v["sagitta"]),
-                                  units.kn_to_n(v["Q"]), ts.h, ts.m_nsm, ts.m_track, force)
+                                  units.kn_to_n(v["Q"]), ts.h_track, ts.m_nsm, ts.m_track, force)
 
     def lift_off_sagitta(self, ts=None):
         """The sagitta from which the **inner** wheel of the curve, Q − Q_I, lifts off at the marker
@@ -248,11 +248,11 @@ class DesignMapDashboard(Dashboard):
         Q = units.kn_to_n(v["Q"])
         q_i = float(loads.semi_static_load(Q, units.mm_to_m(v["cant_deficiency"]), design.ILLUSTRATIVE_CURVE["h_cg"],
                                            design.ILLUSTRATIVE_CURVE["gauge"]))
-        return float(design.contact_loss_sagitta(units.kmh_to_ms(v["speed"]), v["wavelength"], Q, ts.h, ts.m_nsm,
+        return float(design.contact_loss_sagitta(units.kmh_to_ms(v["speed"]), v["wavelength"], Q, ts.h_track, ts.m_nsm,
                                                  ts.m_track, semi_static_load=-q_i))
 
     def reaction_ratio(self, ts):
-        return ts.rho / ts.h  # Ā = ρ/h_TRACK (Eq. 2 and 8)
+        return ts.rho / ts.h_track  # Ā = ρ/h_TRACK (Eq. 2 and 8)
 
     def update(self):
         v = self.values()
@@ -262,7 +262,7 @@ class DesignMapDashboard(Dashboard):
         self.image.set_data(rgba)
 
         lam = self.wavelength
-        v_star = units.ms_to_kmh(design.resonance_speed(lam, ts.h, ts.m_nsm, ts.m_track))
+        v_star = units.ms_to_kmh(design.resonance_speed(lam, ts.h_track, ts.m_nsm, ts.m_track))
         self.critical.set_data(v_star, lam)
         self.marker.set_data([v["speed"]], [v["wavelength"]])
 
@@ -285,13 +285,13 @@ class DesignMapDashboard(Dashboard):
         Q = units.kn_to_n(v["Q"])
         n = v["wavelength"] / (V * ts.natural_period)
         cant = units.mm_to_m(v["cant_deficiency"])
-        point = design.total_wheel_load(V, v["wavelength"], alpha, Q, ts.h, ts.m_nsm, ts.m_track,
+        point = design.total_wheel_load(V, v["wavelength"], alpha, Q, ts.h_track, ts.m_nsm, ts.m_track,
                                         cant_deficiency=cant, force="track")
-        at_contact = design.total_wheel_load(V, v["wavelength"], alpha, Q, ts.h, ts.m_nsm, ts.m_track,
+        at_contact = design.total_wheel_load(V, v["wavelength"], alpha, Q, ts.h_track, ts.m_nsm, ts.m_track,
                                              cant_deficiency=cant, force="contact")
         lift = self.lift_off_sagitta(ts)
-        at_vstar = units.ms_to_kmh(design.resonance_speed(v["wavelength"], ts.h, ts.m_nsm, ts.m_track))
-        lam_star = design.worst_wavelength(V, ts.h, ts.m_nsm, ts.m_track)
+        at_vstar = units.ms_to_kmh(design.resonance_speed(v["wavelength"], ts.h_track, ts.m_nsm, ts.m_track))
+        lam_star = design.worst_wavelength(V, ts.h_track, ts.m_nsm, ts.m_track)
         c_cr = self.critical_speed(ts)
         beam = float(winkler.dynamic_amplification(min(V / c_cr, 0.999), 0.0)) if np.isfinite(c_cr) else 1.0
         if alpha >= lift:
@@ -324,7 +324,7 @@ class DesignMapDashboard(Dashboard):
             ("outer wheel: contact force Q + Q_I + P_max", fmt(at_contact.total / 1e3, "kN")),
             ("sleeper reaction Ā·(Q + Q_I + F_max)", fmt(design.sleeper_reaction(point.total, A) / 1e3, "kN")),
             ("T_n", fmt(ts.natural_period * 1e3, "ms")),
-            ("h_TRACK", fmt(units.n_per_m_to_kn_per_mm(ts.h), "kN/mm")),
+            ("h_TRACK", fmt(units.n_per_m_to_kn_per_mm(ts.h_track), "kN/mm")),
             ("m_TRACK", fmt(units.kg_to_tonne(ts.m_track), "t")),
             ("Ā", fmt(A)),
         ])

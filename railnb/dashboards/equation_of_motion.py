@@ -68,7 +68,7 @@ class EquationOfMotionDashboard(Dashboard):
         return [self.steady, self.transient, self.total]
 
     def track(self):
-        """The track under the wheel from the layer and mass sliders (:class:`._controls.TrackState`)."""
+        """The track under the wheel from the layer and mass sliders (:class:`railnb.track.TrackModel`)."""
         return track_state(self.values(), self.case)
 
     def args(self):
@@ -81,7 +81,7 @@ class EquationOfMotionDashboard(Dashboard):
             v["wavelength"],
             units.mm_to_m(v["sagitta"]) / 2.0,  # a = α/2
             v["damping_ratio"],
-            ts.h,
+            ts.h_track,
             ts.m_nsm,
             ts.m_track,
         )

@@ -42,7 +42,7 @@ def moving_masses(ts, paper_period=False, case=CASE_STUDY):
 
     Parameters
     ----------
-    ts : railnb.dashboards._controls.TrackState
+    ts : railnb.track.TrackModel
         The track from the sliders (:func:`railnb.dashboards._controls.track_state`).
     paper_period : bool
         True for the paper's T_n: add ``case.paper_extra_mass`` (≈ 613 kg) to the
@@ -132,7 +132,7 @@ class HighSpeedDashboard(Dashboard):
         paper = v["natural_period"] == PAPER
         m_nsm, m_moving = moving_masses(ts, paper, self.case)
         M = m_nsm + m_moving
-        Tn = 2 * np.pi * np.sqrt(M / ts.h)
+        Tn = 2 * np.pi * np.sqrt(M / ts.h_track)
         V = units.kmh_to_ms(v["speed"])
         lam = v["wavelength"]
         T1 = lam / V
@@ -149,24 +149,24 @@ class HighSpeedDashboard(Dashboard):
         ]
         if n <= defect.N_MAX:
             t = _MU * T1
-            track = (V, lam, 1e-3, ts.h, m_nsm, m_moving)  # per mm of sagitta
+            track = (V, lam, 1e-3, ts.h_track, m_nsm, m_moving)  # per mm of sagitta
             per_mm = M / m_nsm / units.G  # (M/m_NSM)/g: Figure 2's scale
             s["accel"] = per_mm * dynamics.track_acceleration(t, *track)
             s["wheel_accel"] = per_mm * dynamics.wheel_acceleration(t, *track)
-            at = (V, lam, alpha, ts.h, m_nsm, m_moving)
+            at = (V, lam, alpha, ts.h_track, m_nsm, m_moving)
             s["load"] = 100 * dynamics.track_force_increment(t, *at) / Q
             s["contact"] = 100 * dynamics.contact_force_increment(t, *at) / Q
             s["peak"], s["mu_peak"] = defect.peak_response(n)
             s["z_end"] = float(dynamics.track_deflection(T1, *at))
             s["F_max"] = float(dynamics.peak_track_force_increment(*at))
             s["P_max"] = float(dynamics.peak_contact_force_increment(*at))
-            s["lift"] = float(design.contact_loss_sagitta(V, lam, Q, ts.h, m_nsm, m_moving))
+            s["lift"] = float(design.contact_loss_sagitta(V, lam, Q, ts.h_track, m_nsm, m_moving))
             # The largest accelerations on the defect for the sagitta set, exactly: the track's
             # α (m_NSM/M) ω₁² |f|max (Eq. 13) and the wheel's max |P|/m_NSM. [m/s²]
             w1 = 2 * np.pi / T1
             s["accel_max"] = alpha * s["ratio"] * w1**2 * float(defect.peak_acceleration_factor(n)[0])
             spectrum = shock_spectrum.force_spectrum(n, 0.0, s["ratio"])
-            F0 = alpha * ts.h * s["ratio"]  # α m_NSM ω_n²
+            F0 = alpha * ts.h_track * s["ratio"]  # α m_NSM ω_n²
             s["wheel_accel_max"] = F0 * max(spectrum.primary_max, -spectrum.primary_min) / m_nsm
         return s
 
@@ -190,7 +190,7 @@ class HighSpeedDashboard(Dashboard):
             ("T_n", f"{1e3 * s['Tn']:.4g}\u2009ms ("
                     + (f"paper's: m_TRACK + {c.paper_extra_mass:.0f} kg" if s["paper"] else "computed")
                     + ")"),
-            ("h_TRACK (Eq. 8, from the layers)", fmt(units.n_per_m_to_kn_per_mm(ts.h), "kN/mm")),
+            ("h_TRACK (Eq. 8, from the layers)", fmt(units.n_per_m_to_kn_per_mm(ts.h_track), "kN/mm")),
             ("m_TRACK (Eq. 8)", fmt(units.kg_to_tonne(ts.m_track), "t")
              + (f" + {units.kg_to_tonne(c.paper_extra_mass):.3f}\u2009t extra" if s["paper"] else "")),
             ("m_NSM/M", fmt(s["ratio"])),
@@ -220,7 +220,7 @@ class HighSpeedDashboard(Dashboard):
             self.warn("")
         z_end = units.m_to_mm(abs(s["z_end"]))
         z_paper = units.m_to_mm(c.z_static_paper)
-        z_cons = units.m_to_mm(s["Q"] / ts.h)
+        z_cons = units.m_to_mm(s["Q"] / ts.h_track)
         accel, wheel = s["accel_max"] / units.G, s["wheel_accel_max"] / units.G
         self.show_readout(
             [

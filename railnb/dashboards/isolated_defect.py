@@ -77,7 +77,7 @@ class IsolatedDefectDashboard(Dashboard):
     def state(self):
         """The live curve and what the read-out shows, in SI and normalised units.
 
-        Keys: ``track`` (:class:`._controls.TrackState`), ``V``, ``T1``, ``n``, ``alpha``;
+        Keys: ``track`` (:class:`railnb.track.TrackModel`), ``V``, ``T1``, ``n``, ``alpha``;
         on the defect (n ≤ :data:`railnb.defect.N_MAX`) also ``y`` (Eq. 10 at ``_MU``),
         ``peak`` and ``mu_peak`` (Table 1's ŷ and where), ``wheel`` (z + η at ``_MU``, [m]).
         """
@@ -91,7 +91,7 @@ class IsolatedDefectDashboard(Dashboard):
         if n > defect.N_MAX:
             return {**s, "y": None}
         peak, mu = defect.peak_response(n)
-        wheel = dynamics.wheel_displacement(_MU * T1, V, v["wavelength"], alpha, ts.h, ts.m_nsm, ts.m_track)
+        wheel = dynamics.wheel_displacement(_MU * T1, V, v["wavelength"], alpha, ts.h_track, ts.m_nsm, ts.m_track)
         return {**s, "y": defect.response(_MU, n), "peak": peak, "mu_peak": mu, "wheel": wheel}
 
     def export_table(self):
@@ -143,7 +143,7 @@ class IsolatedDefectDashboard(Dashboard):
                 ("wheel z + η, largest", fmt(float(wheel_mm[k]), "mm") + f" at μ = {_MU[k]:.3f}"),
             ]
         M = ts.m_nsm + ts.m_track
-        v_star = design.resonance_speed(s["wavelength"], ts.h, ts.m_nsm, ts.m_track)
+        v_star = design.resonance_speed(s["wavelength"], ts.h_track, ts.m_nsm, ts.m_track)
         self.show_readout(
             rows
             + [
@@ -152,7 +152,7 @@ class IsolatedDefectDashboard(Dashboard):
                 ("defect resonance speed V*", fmt(units.ms_to_kmh(v_star), "km/h", 4)),
                 ("ρ_total (Eq. 3)", fmt(units.n_per_m_to_kn_per_mm(ts.rho), "kN/mm")),
                 ("h_TRACK | m_TRACK (Eq. 8)",
-                 f"{fmt(units.n_per_m_to_kn_per_mm(ts.h), 'kN/mm')} | {fmt(units.kg_to_tonne(ts.m_track), 't')}"),
+                 f"{fmt(units.n_per_m_to_kn_per_mm(ts.h_track), 'kN/mm')} | {fmt(units.kg_to_tonne(ts.m_track), 't')}"),
                 ("m_NSM/M", fmt(ts.m_nsm / M)),
             ]
         )

@@ -199,8 +199,8 @@ class PassageDashboard(Dashboard):
         r = ts.mass_ratio
         M = ts.m_nsm + ts.m_track
         out = {"n": n, "zeta": zeta, "T1": lam / V, "Tn": ts.natural_period, "track": ts, "Q": Q,
-               "alpha": alpha, "mass_ratio": r, "gamma": 2.0 * zeta * np.sqrt(ts.h * M),
-               "F0": alpha * ts.h * r, "speed": V, "wavelength": lam}
+               "alpha": alpha, "mass_ratio": r, "gamma": 2.0 * zeta * np.sqrt(ts.h_track * M),
+               "F0": alpha * ts.h_track * r, "speed": V, "wavelength": lam}
         if n > defect.N_MAX:
             return out
         shape = self._shapes((n, zeta, r), lambda: self._normalised(n, zeta, r))
@@ -212,7 +212,7 @@ class PassageDashboard(Dashboard):
         # design.contact_loss_sagitta, from the spectrum just computed (the tests check the two agree):
         # the wheel lifts off where α·h_TRACK·(m_NSM/M)·|min P/F₀| reaches Q.
         low = float(out["contact_spectrum_here"].overall_min)
-        out["lift_sagitta"] = Q / (ts.h * r * -low) if low < 0.0 else np.inf
+        out["lift_sagitta"] = Q / (ts.h_track * r * -low) if low < 0.0 else np.inf
         return out
 
     @staticmethod
@@ -268,7 +268,7 @@ class PassageDashboard(Dashboard):
         rows = [("n = T₁/T_n", fmt(s["n"], "", 5)), ("T₁ = λ/V", fmt(s["T1"] * 1e3, "ms")),
                 ("forcing 1/T₁, natural 1/T_n", f"{fmt(1 / s['T1'], 'Hz')}, {fmt(1 / s['Tn'], 'Hz')}"),
                 ("T_n", fmt(s["Tn"] * 1e3, "ms")),
-                ("h_TRACK", fmt(units.n_per_m_to_kn_per_mm(ts.h), "kN/mm")),
+                ("h_TRACK", fmt(units.n_per_m_to_kn_per_mm(ts.h_track), "kN/mm")),
                 ("m_TRACK", fmt(units.kg_to_tonne(ts.m_track), "t")),
                 ("Γ = 2ζ√(h_TRACK M)", fmt(s["gamma"] / 1e3, "kN·s/m")),
                 ("F₀ = α·h_TRACK·m_NSM/M", fmt(s["F0"] / 1e3, "kN"))]

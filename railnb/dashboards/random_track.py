@@ -194,11 +194,11 @@ class RandomTrackDashboard(Dashboard):
             "sagitta": units.mm_to_m(v["sagitta"]),
             "wavelength": float(v["wavelength"]),
             "track": ts,
-            "h": ts.h,
+            "h": ts.h_track,
             "m_nsm": ts.m_nsm,
             "m_track": ts.m_track,
             "damping_ratio": zeta,
-            "gamma": 2.0 * zeta * np.sqrt(ts.h * M),
+            "gamma": 2.0 * zeta * np.sqrt(ts.h_track * M),
             "q": methods.EISENMANN_QUALITY[v["quality"]],
             "coverage": int(v["coverage"]),
             "Q": units.kn_to_n(v["Q"]),
@@ -499,7 +499,7 @@ class RandomTrackDashboard(Dashboard):
             ("Jenkins P2 − P0 (into the track)", kn(here["p2"])),
             ("n = T₁/T_n of the dip", f"{n:.3f}"),
             ("resonance wavelength V·T_n", fmt(resonance, "m")),
-            ("h_TRACK, m_TRACK, T_n", f"{fmt(units.n_per_m_to_kn_per_mm(ts.h), 'kN/mm')}, "
+            ("h_TRACK, m_TRACK, T_n", f"{fmt(units.n_per_m_to_kn_per_mm(ts.h_track), 'kN/mm')}, "
                                       f"{fmt(units.kg_to_tonne(ts.m_track), 't')}, "
                                       f"{fmt(ts.natural_period * 1e3, 'ms')}"),
             ("Γ = 2ζ√(h_TRACK M)", fmt(s["gamma"] / 1e3, "kN·s/m")),

@@ -79,7 +79,7 @@ class StaticLoadDashboard(Dashboard):
             "A": track.static_reaction_ratio(E, J, ts.rho, spacing),
             "L": track.characteristic_length(E, J, ts.rho, spacing),
             "z_static": track.static_deflection(Q, E, J, ts.rho, spacing),
-            "h": ts.h,
+            "h": ts.h_track,
             "m_track": ts.m_track,
             "m_nsm": ts.m_nsm,
             "Tn": ts.natural_period,
