@@ -45,8 +45,9 @@ from typing import NamedTuple
 
 import numpy as np
 
-from . import defect, export, interaction, track
+from . import defect, export, interaction, track, units
 from ._validation import check
+from .presets import CASE_STUDY
 
 __all__ = ["OneDof", "equivalent_one_dof", "with_track_mass", "one_dof_contact_force", "one_dof_track_force",
            "increment_ratio", "increment_map", "JointPeaks", "joint_peaks", "JointForces", "dipped_joint_forces",
@@ -342,7 +343,11 @@ def _cell(args):
 
 def increment_map(track_, wheel, speeds, wavelengths, sagitta, *, client=None, max_workers=None,
                   progress=None, **run_options):
-    """The ratio of :func:`increment_ratio` over speed × wavelength, run in parallel.
+    """The ratio of :func:`increment_ratio` over wavelength × speed, run in parallel.
+
+    Rows are wavelengths and columns speeds, the orientation of :attr:`IncrementMap.ratio`
+    and of the map's CSV (and of ``pcolormesh(speeds, wavelengths, ratio)``).
+    :func:`compute_increment_map` calls it for a case and returns the map as data.
 
     Parameters
     ----------
@@ -367,7 +372,7 @@ def increment_map(track_, wheel, speeds, wavelengths, sagitta, *, client=None, m
     Returns
     -------
     ndarray
-        ratio[i, j] for speeds[i], wavelengths[j]; NaN where the beam model refused
+        ratio[i, j] at wavelengths[i], speeds[j]; NaN where the beam model refused
         the settings (its ValueError says why when run alone). [-]
 
     Notes
@@ -416,17 +421,26 @@ def increment_map(track_, wheel, speeds, wavelengths, sagitta, *, client=None, m
                     out[i] = value
                     if progress:
                         progress(i + 1, total)
-    return out.reshape(V.size, L.size)
+    # the cells ran speed by speed (the slow ones, low speed and long dips, spread over the run);
+    # the map's rows are wavelengths
+    return np.ascontiguousarray(out.reshape(V.size, L.size).T)
 
 
 # -- the map over speed × wavelength, as data -------------------------------------------------------
 
-__all__ += ["IncrementMap", "MAP_FILE", "MapBorder", "read_increment_map", "write_increment_map", "trusted_wavelengths",
-            "paper_model_border"]
+__all__ += ["IncrementMap", "MAP_FILE", "MAP_SPEEDS_KMH", "MAP_WAVELENGTHS", "MAP_SAGITTA", "MapBorder",
+            "map_track_and_wheel", "compute_increment_map", "read_increment_map", "write_increment_map",
+            "trusted_wavelengths", "paper_model_border"]
 
 #: The shipped map of notebook 09 (package data): the case study's track and wheel, a 1 mm dip,
 #: 50–400 km/h × 1–40 m, written by ``python -m scripts.increment_map``.
 MAP_FILE = Path(__file__).resolve().parent / "data" / "increment_map.csv"
+#: The shipped map's speeds. [km/h]
+MAP_SPEEDS_KMH = np.arange(50.0, 401.0, 25.0)
+#: Its wavelengths, log-spaced: the paper's model parts from the beam model at short dips. [m]
+MAP_WAVELENGTHS = np.round(np.geomspace(1.0, 40.0, 14), 3)
+#: Its sagitta: 1 mm, the default of notebook 09's sliders. [m]
+MAP_SAGITTA = 1e-3
 
 
 class IncrementMap(NamedTuple):
@@ -439,6 +453,54 @@ class IncrementMap(NamedTuple):
     wheel_mass: float  #: [kg]
     wheel_load: float  #: [N]
 
+
+
+def map_track_and_wheel(case=CASE_STUDY):
+    """The track and wheel of a case's map: ``case``'s, as :meth:`DiscreteTrack.from_case
+    <railnb.interaction.DiscreteTrack.from_case>` maps its layers, and its m_NSM and Q (no
+    primary suspension).
+
+    Examples
+    --------
+    >>> t, w = map_track_and_wheel()
+    >>> round(t.rho_total / 1e6, 2), w.mass, w.load
+    (30.34, 1000.0, 112500.0)
+    """
+    return interaction.DiscreteTrack.from_case(case), interaction.Wheel(case.m_nsm, case.Q)
+
+
+def compute_increment_map(speeds_kmh=MAP_SPEEDS_KMH, wavelengths=MAP_WAVELENGTHS, sagitta=MAP_SAGITTA, *,
+                          case=CASE_STUDY, progress=None, max_workers=None, client=None):
+    """The map of a case as data: :func:`increment_map` on its track and wheel (:func:`map_track_and_wheel`).
+
+    By default the shipped map's grid (:data:`MAP_SPEEDS_KMH` × :data:`MAP_WAVELENGTHS`,
+    :data:`MAP_SAGITTA`) on the case study: what ``python -m scripts.increment_map`` writes to
+    :data:`MAP_FILE`.
+
+    Parameters
+    ----------
+    speeds_kmh : array_like
+        1-D, > 0. [km/h]
+    wavelengths : array_like
+        1-D, > 0. [m]
+    sagitta : float
+        α, > 0. [m]
+    case : railnb.presets.CaseStudy, optional
+        Whose track and wheel; default the paper's case study.
+    progress, max_workers, client
+        As :func:`increment_map`.
+
+    Returns
+    -------
+    IncrementMap
+        ``ratio[i, j]`` at ``wavelength[i]``, ``speed_kmh[j]``, the speeds as given.
+    """
+    t, w = map_track_and_wheel(case)
+    V = np.asarray(speeds_kmh, dtype=float)
+    lam = np.asarray(wavelengths, dtype=float)
+    ratio = increment_map(t, w, units.kmh_to_ms(V), lam, sagitta, progress=progress, max_workers=max_workers,
+                          client=client)
+    return IncrementMap(V, lam, ratio, float(sagitta), w.mass, w.load)
 
 
 def write_increment_map(path, data):
@@ -511,8 +573,6 @@ def _border(path, tolerance):
 
 def _map_track_and_wheel(data):
     """The track and wheel a shipped map is for: the case study's, as the map's own wheel says."""
-    from .presets import CASE_STUDY
-
     return interaction.DiscreteTrack.from_case(CASE_STUDY), interaction.Wheel(data.wheel_mass, data.wheel_load)
 
 

@@ -23,7 +23,7 @@ from railnb.dashboards import _ladder_runs, model_ladder
 from railnb.dashboards.model_ladder import ModelLadderDashboard
 from railnb.presets import CASE_STUDY, LAYER_NAMES
 
-SHIPPED_MAP = model_ladder.MAP_FILE
+SHIPPED_MAP = model_comparison.MAP_FILE
 FAST = {"speed": 360.0, "wavelength": 2.5}  # a short run: ~2000 steps
 
 
@@ -273,19 +273,19 @@ def test_trusted_wavelengths():
                       [0.95, 1.2, 0.99],
                       [1.0, 0.98, np.nan],
                       [1.02, 1.0, 1.0]])
-    data = model_ladder.IncrementMap(np.array([100.0, 200.0, 300.0]), np.array([1.0, 2.0, 4.0, 8.0]), ratio,
+    data = model_comparison.IncrementMap(np.array([100.0, 200.0, 300.0]), np.array([1.0, 2.0, 4.0, 8.0]), ratio,
                                      1e-3, 1000.0, 112.5e3)
-    np.testing.assert_array_equal(model_ladder.trusted_wavelengths(data), [2.0, 4.0, 8.0])
+    np.testing.assert_array_equal(model_comparison.trusted_wavelengths(data), [2.0, 4.0, 8.0])
     data = data._replace(ratio=np.where(np.arange(4)[:, None] == 3, 0.5, ratio))
-    assert np.isnan(model_ladder.trusted_wavelengths(data)).all()
+    assert np.isnan(model_comparison.trusted_wavelengths(data)).all()
 
 
 def test_map_round_trip_and_plot(tmp_path):
-    data = model_ladder.IncrementMap(np.array([100.0, 200.0, 300.0]), np.array([1.0, 2.0]),
+    data = model_comparison.IncrementMap(np.array([100.0, 200.0, 300.0]), np.array([1.0, 2.0]),
                                      np.array([[0.5, 0.9, 1.1], [1.0, 1.05, np.nan]]), 1e-3, 1000.0, 112.5e3)
-    path = model_ladder.write_increment_map(tmp_path / "m.csv", data)
+    path = model_comparison.write_increment_map(tmp_path / "m.csv", data)
     assert export.read_csv(path)["ratio"][0] == "-"
-    back = model_ladder.read_increment_map(path)
+    back = model_comparison.read_increment_map(path)
     for a, b in zip(back, data):
         np.testing.assert_array_equal(a, b)
     ax = model_ladder.plot_increment_map(back, h_track=CASE_STUDY.h_track, m_nsm=CASE_STUDY.m_nsm,
@@ -297,17 +297,17 @@ def test_map_round_trip_and_plot(tmp_path):
 @pytest.mark.skipif(not SHIPPED_MAP.is_file(), reason="the map is made by scripts/increment_map.py")
 def test_shipped_map_is_what_its_script_computes_now():
     """The grid, the case and a few cells of railnb/data/increment_map.csv, recomputed."""
-    data = model_ladder.read_increment_map(SHIPPED_MAP)
-    np.testing.assert_array_equal(data.speed_kmh, model_ladder.MAP_SPEEDS_KMH)
-    np.testing.assert_array_equal(data.wavelength, model_ladder.MAP_WAVELENGTHS)
-    assert (data.sagitta, data.wheel_mass, data.wheel_load) == (model_ladder.MAP_SAGITTA, CASE_STUDY.m_nsm,
+    data = model_comparison.read_increment_map(SHIPPED_MAP)
+    np.testing.assert_array_equal(data.speed_kmh, model_comparison.MAP_SPEEDS_KMH)
+    np.testing.assert_array_equal(data.wavelength, model_comparison.MAP_WAVELENGTHS)
+    assert (data.sagitta, data.wheel_mass, data.wheel_load) == (model_comparison.MAP_SAGITTA, CASE_STUDY.m_nsm,
                                                                 CASE_STUDY.Q)
     assert np.isfinite(data.ratio).all()
     cells = [(-1, 0), (-1, 3), (-3, 5)]  # the fastest runs: 400, 325 km/h at short dips
     speeds = [data.speed_kmh[j] for j, _ in cells]
     lams = [data.wavelength[i] for _, i in cells]
     for (j, i), V, lam in zip(cells, speeds, lams):
-        again = model_ladder.increment_map([V], [lam], data.sagitta, max_workers=1).ratio[0, 0]
+        again = model_comparison.compute_increment_map([V], [lam], data.sagitta, max_workers=1).ratio[0, 0]
         assert again == pytest.approx(data.ratio[i, j], rel=1e-6), (V, lam)
 
 
@@ -338,7 +338,7 @@ def test_a_wheel_still_flying_at_the_runs_end_runs_on_until_it_lands(dash):
 def test_notebook_09_still_figures_draw_the_physics():
     """plot_contact_loss, plot_dipped_joint and plot_sleeper_ripple draw what railnb computed,
     line for line (notebook 09's three still figures)."""
-    t, w = model_ladder.map_track_and_wheel()
+    t, w = model_comparison.map_track_and_wheel()
     V = 300 / 3.6
     run = interaction.run(t, w, V, interaction.cosine_dip(1.0, 4e-3))
     Q = w.load

@@ -582,7 +582,7 @@ def test_refuses_a_run_that_ends_with_the_wheel_in_the_air(case_track, wheel):
     assert issubclass(interaction.RunTooShort, ValueError)  # a refusal like the others
     # 400 km/h over a 2 m, 10 mm dip: the wheel lands 10 mm before the run's end, its force
     # still rising (149.6 kN there; 388.6 kN at its peak, 1 m on)
-    from railnb.dashboards.model_ladder import map_track_and_wheel
+    from railnb.model_comparison import map_track_and_wheel
 
     track_, wheel_ = map_track_and_wheel()
     deep = interaction.cosine_dip(2.0, 10e-3)

@@ -152,7 +152,7 @@ def test_increment_map_local_processes_equal_serial(case_track, wheel):
     parallel = model_comparison.increment_map(case_track, wheel, speeds, lams, 1e-3, max_workers=2,
                                               progress=lambda done, total: seen.append((done, total)))
     np.testing.assert_allclose(parallel, serial, rtol=1e-9)
-    assert serial.shape == (1, 2) and np.isfinite(serial).all()
+    assert serial.shape == (2, 1) and np.isfinite(serial).all()  # rows: wavelengths, columns: speeds
     assert seen[-1] == (2, 2)
     assert serial[0, 0] == pytest.approx(
         model_comparison.increment_ratio(case_track, wheel, 300 / 3.6, 5.35, 1e-3))
@@ -179,7 +179,7 @@ def test_increment_map_on_a_dask_cluster(case_track, wheel):
 
 def test_increment_map_marks_refused_cells(case_track, wheel):
     out = model_comparison.increment_map(case_track, wheel, [30.0, 900.0], [10.0], 1e-3, max_workers=1)
-    assert np.isfinite(out[0, 0]) and np.isnan(out[1, 0])
+    assert np.isfinite(out[0, 0]) and np.isnan(out[0, 1])  # out[wavelength, speed]
 
 
 def test_bad_input(case_track, wheel):

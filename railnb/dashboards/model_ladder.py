@@ -41,14 +41,15 @@ process; notebook cells call it too, to read the beam model at the settings they
 
 The map
 -------
-:func:`increment_map` computes the ratio of the paper's peak contact-force increment to
-the beam model's over speed × wavelength (:func:`railnb.model_comparison.increment_map`,
-in parallel); ``scripts/increment_map.py`` writes it to ``railnb/data/increment_map.csv``
-(:func:`railnb.model_comparison.write_increment_map`, a CSV with a row of units, shipped as
-package data: :data:`railnb.model_comparison.MAP_FILE`), which notebook 09 reads
-(:func:`railnb.model_comparison.read_increment_map`), draws (:func:`plot_increment_map`, the
-±10 % region outlined) and puts into words (:func:`railnb.model_comparison.trusted_wavelengths`);
-the verdict reads its border (:func:`railnb.model_comparison.paper_model_border`).
+The map of the ratio of the paper's peak contact-force increment to the beam model's over
+wavelength × speed is data, in the core: :func:`railnb.model_comparison.compute_increment_map`
+computes it (in parallel), ``scripts/increment_map.py`` writes it to
+``railnb/data/increment_map.csv`` (:func:`railnb.model_comparison.write_increment_map`, a CSV
+with a row of units, shipped as package data: :data:`railnb.model_comparison.MAP_FILE`), which
+notebook 09 reads (:func:`railnb.model_comparison.read_increment_map`), draws here
+(:func:`plot_increment_map`, the ±10 % region outlined) and puts into words
+(:func:`railnb.model_comparison.trusted_wavelengths`); the verdict reads its border
+(:func:`railnb.model_comparison.paper_model_border`).
 """
 
 from __future__ import annotations
@@ -68,7 +69,6 @@ import numpy as np
 from matplotlib.collections import PolyCollection
 
 from .. import design, interaction, model_comparison, track, units, winkler
-from ..model_comparison import IncrementMap, read_increment_map, trusted_wavelengths, write_increment_map
 from ..presets import CASE_STUDY, LAYER_NAMES
 from . import _ladder_runs
 from ._base import Dashboard, Memo, slider
@@ -83,16 +83,6 @@ __all__ = [
     "WINKLER_FAMILY",
     "SHOWN_BEFORE",
     "AFTER",
-    "MAP_SPEEDS_KMH",
-    "MAP_WAVELENGTHS",
-    "MAP_SAGITTA",
-    "MAP_FILE",
-    "IncrementMap",
-    "map_track_and_wheel",
-    "increment_map",
-    "write_increment_map",
-    "read_increment_map",
-    "trusted_wavelengths",
     "plot_increment_map",
     "plot_contact_loss",
     "plot_dipped_joint",
@@ -111,16 +101,6 @@ WINKLER_FAMILY = (0.05, 0.1, 0.3)
 SHOWN_BEFORE, AFTER = 1.0, 3.0
 #: Points of the paper's curves before, on and after the dip. [-]
 _POINTS = (60, 600, 240)
-
-#: The map's speeds. [km/h]
-MAP_SPEEDS_KMH = np.arange(50.0, 401.0, 25.0)
-#: The map's wavelengths, log-spaced: the paper's model parts from the beam model at short
-#: dips. [m]
-MAP_WAVELENGTHS = np.round(np.geomspace(1.0, 40.0, 14), 3)
-#: The map's sagitta: 1 mm, the default of the sliders. [m]
-MAP_SAGITTA = 1e-3
-#: Where railnb keeps the map (package data): :data:`railnb.model_comparison.MAP_FILE`.
-MAP_FILE = model_comparison.MAP_FILE
 
 _FLIGHT = "#f4c2c2"
 
@@ -716,51 +696,8 @@ class ModelLadderDashboard(Dashboard):
 
 
 # ------------------------------------------------------------------------------------------
-# The map over speed × wavelength
+# The map over wavelength × speed, drawn (the data: railnb.model_comparison)
 # ------------------------------------------------------------------------------------------
-
-
-def map_track_and_wheel(case=CASE_STUDY):
-    """The track and wheel the shipped map is for: ``case``'s, as :meth:`DiscreteTrack.from_case`
-    maps its layers, and its m_NSM and Q (no primary suspension).
-
-    Examples
-    --------
-    >>> t, w = map_track_and_wheel()
-    >>> round(t.rho_total / 1e6, 2), w.mass, w.load
-    (30.34, 1000.0, 112500.0)
-    """
-    return interaction.DiscreteTrack.from_case(case), interaction.Wheel(case.m_nsm, case.Q)
-
-
-def increment_map(speeds_kmh=MAP_SPEEDS_KMH, wavelengths=MAP_WAVELENGTHS, sagitta=MAP_SAGITTA, *,
-                  case=CASE_STUDY, progress=None, max_workers=None, client=None):
-    """:func:`railnb.model_comparison.increment_map` on ``case``'s track and wheel, as a map.
-
-    Parameters
-    ----------
-    speeds_kmh : array_like
-        [km/h]
-    wavelengths : array_like
-        [m]
-    sagitta : float
-        [m]
-    case : railnb.presets.CaseStudy, optional
-    progress : callable, optional
-        (done, total) after each cell.
-    max_workers, client
-        As :func:`railnb.model_comparison.increment_map`.
-
-    Returns
-    -------
-    IncrementMap
-    """
-    t, w = map_track_and_wheel(case)
-    V = np.asarray(speeds_kmh, dtype=float)
-    lam = np.asarray(wavelengths, dtype=float)
-    ratio = model_comparison.increment_map(t, w, units.kmh_to_ms(V), lam, sagitta, progress=progress,
-                                           max_workers=max_workers, client=client, after=AFTER)
-    return IncrementMap(V, lam, ratio.T, float(sagitta), w.mass, w.load)
 
 
 def plot_increment_map(data, ax=None, *, tolerance=0.1, h_track=None, m_nsm=None, m_track=None, marker=None):
