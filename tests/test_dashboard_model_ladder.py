@@ -19,7 +19,7 @@ import numpy as np
 import pytest
 
 from railnb import export, interaction, model_comparison, track, units, winkler
-from railnb.dashboards import _ladder_runs, model_ladder
+from railnb.dashboards import _background, _ladder_runs, model_ladder
 from railnb.dashboards.model_ladder import ModelLadderDashboard
 from railnb.presets import CASE_STUDY, LAYER_NAMES
 
@@ -248,7 +248,7 @@ def test_release_in_an_event_loop_computes_once_in_the_workers():
             assert len(d.beam_timings) == shown_before + 1  # the superseded result was dropped
             assert d.beam_state == "current" and "up to date" in d.beam_status.value
             assert d.beam_contact.get_alpha() == 1.0
-            here = model_ladder._compute_here(beam.job)
+            here = _ladder_runs.compute(beam.job)
             # to rounding: the workers' BLAS may run on another number of threads
             np.testing.assert_allclose(beam.dip.contact_force, here.dip.contact_force, rtol=1e-12)
             np.testing.assert_allclose(beam.flat.contact_force, here.flat.contact_force, rtol=1e-12)
@@ -262,7 +262,7 @@ def test_compute_in_the_workers_is_the_same_as_here(dash):
     dash.set(**FAST, sagitta=1.2)
     beam = dash.compute_beam(workers=True)
     assert beam.job == dash.job() and dash.beam_state == "current"
-    here = model_ladder._compute_here(beam.job)
+    here = _ladder_runs.compute(beam.job)
     np.testing.assert_allclose(beam.dip.contact_force, here.dip.contact_force, rtol=1e-12)
     np.testing.assert_allclose(beam.flat.rail_seat_force, here.flat.rail_seat_force, rtol=1e-12)
     dash.set(sagitta=1.0)
@@ -315,7 +315,7 @@ def test_shipped_map_is_what_its_script_computes_now():
 def test_workers_ignore_interrupts_and_yield_to_the_kernel():
     """The beam model's worker processes leave Ctrl-C to the kernel and run at a lower
     priority (a slider step a person makes comes first)."""
-    pool = model_ladder._pool()
+    pool = _background.pool()
     assert pool.submit(os.nice, 0).result(timeout=120) == min(os.nice(0) + _ladder_runs.NICENESS, 19)
     assert pool.submit(signal.getsignal, signal.SIGINT).result(timeout=120) is signal.SIG_IGN
 
@@ -326,7 +326,7 @@ def test_a_wheel_still_flying_at_the_runs_end_runs_on_until_it_lands(dash):
     long at a time, until it has landed, and the comparison keeps its window."""
     dash.set(speed=400.0, wavelength=3.0, sagitta=10.0)
     try:
-        beam = model_ladder._compute_here(dash.job())
+        beam = _ladder_runs.compute(dash.job())
         assert beam.dip is not None and beam.dip.s[-1] > beam.flat.s[-1]
         assert not beam.dip.lost_contact[-1] and len(beam.dip.landing_forces) == len(beam.dip.flights)
         cmp = dash.beam_comparison(beam)

@@ -17,12 +17,16 @@ or waiting for the workers), :attr:`Background.state` ("current", "waiting", "co
 nothing is scheduled: the state is "stale" until :meth:`compute_now`.
 
 The work is a module-level function and its arguments, so that it can be sent to a worker
-process: plain data (numbers, names, tuples), never a closure or a dashboard.
+process: plain data (numbers, names, tuples), never a closure or a dashboard. A work of parts
+that can run side by side (the model ladder's two beam-model runs) spreads them over the
+workers itself: with ``fan_out=True`` it is called in a thread of the kernel's process with
+the pool as its keyword ``pool`` (:func:`railnb.dashboards._ladder_runs.compute`).
 """
 
 from __future__ import annotations
 
 import asyncio
+import functools
 import multiprocessing
 import time
 from concurrent.futures import ProcessPoolExecutor
@@ -79,12 +83,18 @@ class Background:
     background : bool, optional
         Compute in worker processes when the sliders rest (in a running event loop); False:
         only on :meth:`compute_now`.
+    fan_out : bool, optional
+        ``work`` spreads its parts over the worker processes itself: it is called in a thread
+        of this process as ``work(*args, pool=pool())`` (and as ``work(*args)``, in this
+        process, when there are no worker processes), instead of being sent whole to one
+        worker. Default False.
     """
 
-    def __init__(self, work, accept, status, *, delay=RELEASE_DELAY, background=True):
+    def __init__(self, work, accept, status, *, delay=RELEASE_DELAY, background=True, fan_out=False):
         self.work, self.accept, self.status = work, accept, status
         self.delay = float(delay)
         self.background = bool(background)
+        self.fan_out = bool(fan_out)
         self.key = None  # the key of the result shown
         self.state = "stale"
         self._wanted = None  # (key, args) of the settings shown
@@ -124,7 +134,10 @@ class Background:
         result = None
         if workers:
             try:
-                result = pool().submit(self.work, *args).result()
+                if self.fan_out:
+                    result = self.work(*args, pool=pool())
+                else:
+                    result = pool().submit(self.work, *args).result()
             except (BrokenProcessPool, OSError):  # no worker processes here: compute in this one
                 _forget_pool()
         if result is None:
@@ -159,7 +172,10 @@ class Background:
         start = time.perf_counter()
         try:
             try:
-                result = await loop.run_in_executor(pool(), self.work, *args)
+                if self.fan_out:  # a thread waits for the parts, the workers run them
+                    result = await loop.run_in_executor(None, functools.partial(self.work, *args, pool=pool()))
+                else:
+                    result = await loop.run_in_executor(pool(), self.work, *args)
             except (BrokenProcessPool, OSError):  # no worker processes here: a thread will do
                 _forget_pool()
                 result = await loop.run_in_executor(None, self.work, *args)

@@ -9,6 +9,11 @@ two runs a comparison needs: the wheel over the cosine dip, or the same run on a
 of its last few jobs, so that the Bloch modes are solved again only when the track changes,
 not when only the speed, the defect or the wheel does.
 
+:func:`compute` makes both runs of a job, into a :class:`BeamResult`: one after the other in
+this process, or both at once in the worker processes of
+:func:`railnb.dashboards._background.pool` (the dashboard's :class:`~._background.Background`
+calls it so, from a thread, when the sliders rest: ``fan_out=True``).
+
 This module imports no plotting or widget library: a worker process that runs it starts in
 about as long as ``import railnb.interaction`` takes.
 """
@@ -17,11 +22,12 @@ from __future__ import annotations
 
 import time
 from collections import OrderedDict
+from concurrent.futures.process import BrokenProcessPool
 from dataclasses import dataclass
 
 from .. import interaction
 
-__all__ = ["BeamJob", "run_part", "track_keywords", "wheel_keywords"]
+__all__ = ["BeamJob", "BeamResult", "compute", "run_part", "track_keywords", "wheel_keywords"]
 
 #: The parameters of a :class:`railnb.interaction.DiscreteTrack` a job carries (the track's
 #: other options keep their defaults: four elements a span, a ring of 60 characteristic
@@ -54,6 +60,18 @@ class BeamJob:
     wavelength: float
     sagitta: float
     after: float = 3.0
+
+
+@dataclass(frozen=True)
+class BeamResult:
+    """The beam model at one setting: the run over the dip, the same run on a perfect rail
+    (the reference), the wall time [s] it took, or the reason it was refused."""
+
+    job: BeamJob
+    dip: interaction.RunResult | None
+    flat: interaction.RunResult | None
+    seconds: float
+    error: str = ""
 
 
 _tracks: OrderedDict = OrderedDict()
@@ -93,6 +111,46 @@ def run_part(job, part, time_step=None):
                 raise
             after *= 2.0
     return result, time.perf_counter() - start
+
+
+def compute(job, pool=None):
+    """Both runs of ``job``: the dip, and the perfect rail at the dip's time step.
+
+    Without ``pool``, one after the other in this process; with ``pool`` (an executor of
+    worker processes, :func:`railnb.dashboards._background.pool`), both at once there, this
+    thread waiting for them (the perfect rail again if the dip's shortest feature asked for a
+    finer step).
+
+    Returns
+    -------
+    BeamResult
+        With the runs, or with the reason the model refused the settings (its ValueError; in
+        the workers, any error, so that the dashboard's status line says what failed).
+
+    Raises
+    ------
+    BrokenProcessPool, OSError
+        If the worker processes cannot run: the caller computes without them.
+    """
+    start = time.perf_counter()
+    try:
+        if pool is None:
+            dip, _ = run_part(job, "dip")
+            flat, _ = run_part(job, "flat", dip.time_step)
+        else:
+            futures = [pool.submit(run_part, job, part) for part in ("dip", "flat")]
+            (dip, _), (flat, _) = (f.result() for f in futures)
+            if flat.time_step != dip.time_step:  # the dip's shortest feature asked for a finer step
+                flat, _ = pool.submit(run_part, job, "flat", dip.time_step).result()
+    except (BrokenProcessPool, OSError):
+        raise
+    except ValueError as exc:  # the model refuses settings it cannot resolve, and says why
+        return BeamResult(job, None, None, time.perf_counter() - start, str(exc))
+    except Exception as exc:  # in the workers: shown, never swallowed
+        if pool is None:
+            raise
+        return BeamResult(job, None, None, time.perf_counter() - start, f"{type(exc).__name__}: {exc}")
+    return BeamResult(job, dip, flat, time.perf_counter() - start)
 
 
 #: How often a dip's run is made twice as long when its wheel has not landed, or its landing

@@ -32,7 +32,9 @@ seconds (a timer on the kernel's event loop, re-armed by every move). Then the b
 model's two runs — over the dip, and on a perfect rail, the reference its increment is
 measured from — go to two worker processes (:data:`WORKERS`, started on first use, at a
 lower priority than the kernel: :data:`._ladder_runs.NICENESS`), so that the kernel keeps
-redrawing the paper's curve while they run. Meanwhile
+redrawing the paper's curve while they run. That machinery is the dashboards' shared one,
+:class:`._background.Background` and its pool (the runs themselves:
+:func:`._ladder_runs.compute`, both at once: ``fan_out``). Meanwhile
 :attr:`ModelLadderDashboard.beam_status` says so and the beam curves are drawn faint;
 a result for settings that have moved on is dropped, and the settings shown when the
 sliders next rest are computed. Without a running event loop (a script, the tests)
@@ -54,14 +56,9 @@ notebook 09 reads (:func:`railnb.model_comparison.read_increment_map`), draws he
 
 from __future__ import annotations
 
-import asyncio
 import dataclasses
 import math
-import multiprocessing
 import time
-from concurrent.futures import ProcessPoolExecutor
-from concurrent.futures.process import BrokenProcessPool
-from dataclasses import dataclass
 from functools import cached_property
 
 import ipywidgets as widgets
@@ -70,7 +67,8 @@ from matplotlib.collections import PolyCollection
 
 from .. import design, interaction, model_comparison, track, units, winkler
 from ..presets import CASE_STUDY, LAYER_NAMES
-from . import _ladder_runs
+from . import _background, _ladder_runs
+from ._background import Background
 from ._base import Dashboard, Memo, slider
 from ._controls import defect_sliders, fmt, layer_sliders, mass_sliders, wheel_load_slider
 
@@ -89,10 +87,12 @@ __all__ = [
     "plot_sleeper_ripple",
 ]
 
-#: Seconds without a slider move after which the sliders count as released. [s]
-RELEASE_DELAY = 0.4
-#: Worker processes for the beam model's two runs (the dip, the perfect rail). [-]
-WORKERS = 2
+#: Seconds without a slider move after which the sliders count as released: the dashboards'
+#: :data:`._background.RELEASE_DELAY`. [s]
+RELEASE_DELAY = _background.RELEASE_DELAY
+#: Worker processes for the beam model's two runs (the dip, the perfect rail): the dashboards'
+#: shared pool, :data:`._background.WORKERS`. [-]
+WORKERS = _background.WORKERS
 #: V/c_cr on the Winkler panel's axis. [-]
 WINKLER_SPEED_RATIO = np.linspace(0.0, 1.5, 301)
 #: Damping ratios of the fixed family of the Winkler panel (Frýba's figure). [-]
@@ -105,101 +105,13 @@ _POINTS = (60, 600, 240)
 _FLIGHT = "#f4c2c2"
 
 
-@dataclass(frozen=True)
-class BeamResult:
-    """The beam model at one setting: the run over the dip, the same run on a perfect rail
-    (the reference), the wall time [s] it took, or the reason it was refused."""
-
-    job: _ladder_runs.BeamJob
-    dip: interaction.RunResult | None
-    flat: interaction.RunResult | None
-    seconds: float
-    error: str = ""
-
-
-# ------------------------------------------------------------------------------------------
-# Where the beam model runs
-# ------------------------------------------------------------------------------------------
-
-_POOL = None
-
-
-def _pool():
-    """The worker processes, started on first use and kept for the kernel's life (spawned: a
-    fork of a kernel with threads is unsafe)."""
-    global _POOL
-    if _POOL is None:
-        _POOL = ProcessPoolExecutor(max_workers=WORKERS, mp_context=multiprocessing.get_context("spawn"),
-                                    initializer=_ladder_runs.worker_init)
-    return _POOL
+#: The beam model at one setting (:func:`._ladder_runs.compute`).
+BeamResult = _ladder_runs.BeamResult
 
 
 def _faint(text):
     """A read-out value of the beam model's last result, shown while it is out of date."""
     return f"<span class='railnb-last-result' style='opacity:0.45' title='the last result'>{text}</span>"
-
-
-def _running_loop():
-    try:
-        return asyncio.get_running_loop()
-    except RuntimeError:
-        return None
-
-
-def _compute_here(job):
-    """Both runs in this process."""
-    start = time.perf_counter()
-    try:
-        dip, _ = _ladder_runs.run_part(job, "dip")
-        flat, _ = _ladder_runs.run_part(job, "flat", dip.time_step)
-    except ValueError as exc:  # the model refuses settings it cannot resolve, and says why
-        return BeamResult(job, None, None, time.perf_counter() - start, str(exc))
-    return BeamResult(job, dip, flat, time.perf_counter() - start)
-
-
-def _compute_in_pool(job):
-    """Both runs at once in the worker processes, waiting for them here (this process
-    blocks; the dashboard's own path after a release does not: :func:`_compute_in_workers`)."""
-    global _POOL
-    start = time.perf_counter()
-    try:
-        try:
-            pool = _pool()
-            futures = [pool.submit(_ladder_runs.run_part, job, part) for part in ("dip", "flat")]
-            (dip, _), (flat, _) = (f.result() for f in futures)
-        except (BrokenProcessPool, OSError):  # no worker processes here: compute in this one
-            _POOL = None
-            return _compute_here(job)
-        if flat.time_step != dip.time_step:
-            flat, _ = pool.submit(_ladder_runs.run_part, job, "flat", dip.time_step).result()
-    except ValueError as exc:
-        return BeamResult(job, None, None, time.perf_counter() - start, str(exc))
-    except Exception as exc:
-        return BeamResult(job, None, None, time.perf_counter() - start, f"{type(exc).__name__}: {exc}")
-    return BeamResult(job, dip, flat, time.perf_counter() - start)
-
-
-async def _compute_in_workers(job):
-    """Both runs at once in the worker processes (in a thread of this process if the
-    processes cannot be started)."""
-    global _POOL
-    loop = asyncio.get_running_loop()
-    start = time.perf_counter()
-    try:
-        try:
-            pool = _pool()
-            parts = [loop.run_in_executor(pool, _ladder_runs.run_part, job, part) for part in ("dip", "flat")]
-            (dip, _), (flat, _) = await asyncio.gather(*parts)
-        except (BrokenProcessPool, OSError):  # no worker processes here: a thread will do
-            _POOL = None
-            return await loop.run_in_executor(None, _compute_here, job)
-        if flat.time_step != dip.time_step:  # the dip's shortest feature asked for a finer step
-            flat, _ = await loop.run_in_executor(pool, _ladder_runs.run_part, job, "flat", dip.time_step)
-    except ValueError as exc:  # the model refuses settings it cannot resolve, and says why
-        return BeamResult(job, None, None, time.perf_counter() - start, str(exc))
-    except Exception as exc:  # shown, never swallowed: the status line says what failed
-        return BeamResult(job, None, None, time.perf_counter() - start, f"{type(exc).__name__}: {exc}")
-    return BeamResult(job, dip, flat, time.perf_counter() - start)
 
 
 def _flights(run):
@@ -248,7 +160,6 @@ class ModelLadderDashboard(Dashboard):
     def __init__(self, case=CASE_STUDY, *, release_delay=RELEASE_DELAY, background=True):
         self.case = case
         self.release_delay = float(release_delay)
-        self.background = bool(background)
         masses = mass_sliders(case)
         rail = interaction.DiscreteTrack.from_case(case).rail_mass
         self.controls = {
@@ -267,15 +178,19 @@ class ModelLadderDashboard(Dashboard):
         self.beam_status.add_class("railnb-beam-status")
         #: Wall time of every beam recompute shown. [s]
         self.beam_timings: list[float] = []
-        self._timer = None
-        self._task = None
+        #: When the beam model is computed, and where: the dashboards' shared machinery, both runs
+        #: at once in its worker processes (``fan_out``).
+        self.background = Background(_ladder_runs.compute, self._accept_beam, self._show_status,
+                                     delay=self.release_delay, background=background, fan_out=True)
         # the last track, job and Winkler curves, by what they depend on
         self._tracks, self._jobs, self._winkler = Memo(size=1), Memo(size=1), Memo(size=1)
         self._beam_drawn = None  # (the result drawn, whether it was current)
         self.beam = self.comparison = None
-        self._set_beam(_compute_here(self.job()))
+        job = self.job()
+        self._set_beam(_ladder_runs.compute(job))  # before the figure: its first draw shows it
+        self.background.key = job
         super().__init__()
-        self._show_status()
+        self.background.moved(job, (job,))  # current: the status line says so
 
     # -- the case -------------------------------------------------------------------------
     def track(self):
@@ -384,12 +299,8 @@ class ModelLadderDashboard(Dashboard):
         the worker processes that a release uses (started on first use), this process waiting
         for them. Cancels a pending scheduled recompute; does nothing if :attr:`beam` is current.
         """
-        self._cancel_timer()
-        if self.beam_is_current():
-            self._show_status()
-        else:
-            self._show_status("computing")
-            self._accept((_compute_in_pool if workers else _compute_here)(self.job()))
+        job = self.job()
+        self.background.compute_now(job, (job,), workers=workers)
         return self.beam
 
     async def settled(self, timeout=120.0):
@@ -399,11 +310,7 @@ class ModelLadderDashboard(Dashboard):
         :meth:`compute_beam` instead: with JupyterLab 4.6 and ipykernel 7.4 a cell's top-level
         ``await`` was seen to stop the widgets' messages reaching the kernel afterwards.
         """
-        deadline = time.monotonic() + timeout
-        while not (self.beam_is_current() and self._timer is None and self._task is None):
-            if time.monotonic() > deadline:
-                raise TimeoutError("the beam model did not settle")
-            await asyncio.sleep(0.05)
+        await self.background.settled(timeout)
         return self.beam
 
     def _on_change(self, _change):
@@ -412,66 +319,34 @@ class ModelLadderDashboard(Dashboard):
         self.update()
         self._redraw_changed(before)
         self.timings.append(time.perf_counter() - start)
-        self._beam_changed()
+        job = self.job()
+        self.background.moved(job, (job,))
 
     def _redraw_changed(self, before):
         """Blit, or redraw the axes whose limits changed."""
         changed = {ax: old for ax, old, new in zip(self.fig.axes, before, self._limits()) if old != new}
         self.redraw(full=bool(changed), axes=changed)
 
-    def _beam_changed(self):
-        if self.beam_is_current():
-            self._cancel_timer()
-            self._show_status()
-            return
-        loop = _running_loop() if self.background else None
-        if loop is None:
-            self._show_status("stale")
-            return
-        self._cancel_timer()
-        self._timer = loop.call_later(self.release_delay, self._released)
-        if self._task is None:
-            self._show_status("waiting")
-
-    def _cancel_timer(self):
-        if self._timer is not None:
-            self._timer.cancel()
-            self._timer = None
-
-    def _released(self):
-        """The sliders have rested for :attr:`release_delay` s: compute the settings shown."""
-        self._timer = None
-        if self.beam_is_current():
-            self._show_status()
-        elif self._task is None:  # else the running job, when done, starts the next one
-            self._task = asyncio.ensure_future(self._compute_async(self.job()))
-
-    async def _compute_async(self, job):
-        self._show_status("computing")
-        try:
-            result = await _compute_in_workers(job)
-        finally:
-            self._task = None
-        if job == self.job():
-            self._accept(result)
-        elif self._timer is None:  # the settings moved on and have come to rest meanwhile
-            self._released()
-
     def _set_beam(self, result):
         self.beam = result
         self.comparison = self.beam_comparison(result)
         self.beam_timings.append(result.seconds)
 
-    def _accept(self, result):
-        """Show ``result``: the beam curves, the read-out, the limits; redraw what changed."""
-        self._set_beam(result)
-        before = self._limits()
-        self.update()
-        self._redraw_changed(before)
-        self._show_status()
+    def _accept_beam(self, job, result, seconds):
+        """Show the beam model's ``result`` for ``job`` (the background's accept, under the lock: it
+        draws): the beam curves, the read-out, the limits; redraw what changed."""
+        if not isinstance(result, BeamResult):  # the work itself failed: shown, never swallowed
+            result = BeamResult(job, None, None, seconds, f"{type(result).__name__}: {result}")
+        with self.lock:
+            self._set_beam(result)
+            before = self._limits()
+            self.update()
+            self._redraw_changed(before)
 
     def _show_status(self, what=None):
-        if what is None:
+        """The status line: ``what`` is the background's state; "current" (or None) is told apart
+        from "refused" and "stale" by the result shown."""
+        if what in (None, "current"):
             if self.beam is not None and self.beam.error and self.beam_is_current():
                 what = "refused"
             else:
