@@ -42,7 +42,8 @@ Beyond the paper:
   synthetic recordings with dips at known places.
 
 Submodules are imported on first use; the dashboards of the notebooks are in
-:mod:`railnb.dashboards`.
+:mod:`railnb.dashboards`, the notebooks' other helpers (folded answers, the glossary of
+symbols, the paper's tables in HTML) in :mod:`railnb.teaching`.
 """
 
 __all__ = [

@@ -259,7 +259,7 @@ def test_errata_table_links_every_notebook_that_exists():
     from pathlib import Path
 
     from railnb import errata
-    from railnb.dashboards.tables import errata_html, table_1_html
+    from railnb.teaching import errata_html, table_1_html
 
     text = errata_html()
     root = Path(__file__).resolve().parents[1] / "notebooks"
