@@ -637,7 +637,7 @@ class Input(NamedTuple):
 
     #: What it is ("wavelength", "static wheel load", ...).
     name: str
-    #: Its symbol in ``docs/glossary.md`` ("λ", "Q", ...).
+    #: Its symbol in ``railnb/data/glossary.md`` ("λ", "Q", ...).
     symbol: str
     #: Its value, SI (or a name, for a choice). [unit]
     value: object

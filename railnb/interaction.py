@@ -656,7 +656,7 @@ def dipped_joint(angle, length=6.0):
     .. math:: \\eta(s) = \\frac{\\theta}{2}\\,\\min(s, L - s), \\quad 0 \\le s \\le L
 
     The rail falls at slope θ/2 over the first half, the joint at s = L/2 turns it by
-    θ (Jenkins' kink of total angle 2α; railnb writes θ, ``docs/glossary.md``), whose
+    θ (Jenkins' kink of total angle 2α; railnb writes θ, ``railnb/data/glossary.md``), whose
     P1 and P2 :func:`railnb.methods.jenkins_p1` and ``jenkins_p2`` estimate, and it
     rises at slope θ/2 back to level at s = L.
 

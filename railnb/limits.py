@@ -38,7 +38,7 @@ acceptable at those levels — not "needs no maintenance".
 The dip and its sign
 --------------------
 The dip is the paper's cosine of full depth α (the sagitta) over one wavelength, in
-otherwise straight track, downwards positive (symbols as in ``docs/glossary.md``):
+otherwise straight track, downwards positive (symbols as in ``railnb/data/glossary.md``):
 
 .. math:: \eta(x) = \frac{\alpha}{2}\left(1 - \cos\frac{2\pi x}{\lambda}\right),
           \quad 0 \le x \le \lambda, \qquad \eta = 0 \text{ elsewhere.}

@@ -40,7 +40,7 @@ def semi_static_load(Q, cant_deficiency, h_cg, gauge):
     -----
     The paper writes α (and Q_α) for the cant deficiency, and α again for the defect's
     sagitta; railnb keeps α for the sagitta and writes I (as EN 13803 does) for the cant
-    deficiency (``docs/glossary.md``). The formula is the linear moment balance of the
+    deficiency (``railnb/data/glossary.md``). The formula is the linear moment balance of the
     unbalanced lateral acceleration g·I/e at height h_CG; it holds while
     Q_I < Q (the inner wheel stays loaded).
 

@@ -23,7 +23,7 @@ References
 .. [3] L. Balmaseda, I. Gallego, S. Sánchez-Cambronero, A. Rivas, *360.revista de Alta
    Velocidad* Nº 5, p. 304 (read: t = 1/2/3 for 68.3/95.5/99.7 %, φ = 0.1/0.2/0.3
    for very good/good/poor track, Eisenmann 1969 after a DB test campaign; railnb writes
-   k_σ for t and q for φ, ``docs/glossary.md``).
+   k_σ for t and q for φ, ``railnb/data/glossary.md``).
 .. [4] H. H. Jenkins, J. E. Stephenson, G. A. Clayton, G. W. Morland, D. Lyon, "The
    effect of track and vehicle parameters on wheel/rail vertical dynamic forces",
    Railway Engineering Journal 3(1), 1974, 2–16 (not read).

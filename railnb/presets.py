@@ -474,7 +474,7 @@ def build_case(rail="60E1", sleeper="concrete mono-block", pad="medium", ballast
         The sleeper share: the part of the sleeper mass per rail seat (half a sleeper)
         that moves with the rail, 0–1 (default 1: the whole half sleeper; ballast mass is
         not counted). Written out, with no letter: s is the wheel's position in
-        ``railnb.interaction`` (``docs/glossary.md``). [-]
+        ``railnb.interaction`` (``railnb/data/glossary.md``). [-]
 
     Returns
     -------

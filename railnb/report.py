@@ -309,7 +309,7 @@ NOR's maintenance limit", not "needs no maintenance".</p>
 <ul>{notes}{speed_notes}</ul>
 {picture}
 <p class="small">Computed by railnb {esc(__version__)} with numpy {esc(np.__version__)} and scipy
-{esc(scipy.__version__)}. SI inside; shown in kN, mm, km/h. Symbols as in railnb's docs/glossary.md.</p>
+{esc(scipy.__version__)}. SI inside; shown in kN, mm, km/h. Symbols as in railnb's railnb/data/glossary.md.</p>
 </body></html>
 """
     if path is not None:

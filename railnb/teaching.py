@@ -2,10 +2,10 @@
 
 :func:`answer` wraps a worked answer in a ``<details>`` block, closed until the reader
 clicks it ("predict, then look"); the notebooks compute the numbers in it and assert them
-in the same cell. :func:`glossary` renders ``docs/glossary.md``, the one list of symbols,
-from the repository beside the package, so that the notebooks never copy it.
-:func:`table_1_html` and :func:`errata_html` put Table 1 printed against exact, and the
-errata of :mod:`railnb.errata`, into HTML tables.
+in the same cell. :func:`glossary` renders the one list of symbols, ``railnb/data/glossary.md``,
+shipped with the package (package data, like the map of notebook 09), so that the notebooks
+never copy it. :func:`table_1_html` and :func:`errata_html` put Table 1 printed against exact,
+and the errata of :mod:`railnb.errata`, into HTML tables.
 
 This module needs IPython (the notebooks' extra); nothing in railnb's core imports it.
 """
@@ -22,8 +22,8 @@ from . import errata as _errata
 
 __all__ = ["GLOSSARY", "answer", "glossary", "table_1_html", "errata_html"]
 
-#: Where the glossary of symbols lives: ``docs/glossary.md`` of the repository.
-GLOSSARY = Path(__file__).resolve().parents[1] / "docs" / "glossary.md"
+#: The glossary of symbols, package data: ``railnb/data/glossary.md``.
+GLOSSARY = Path(__file__).resolve().parent / "data" / "glossary.md"
 
 _CELL = "padding:2px 10px;text-align:right"
 
@@ -44,7 +44,7 @@ def answer(text: str, title: str = "Answer") -> Markdown:
 
 
 def glossary(path: Path = GLOSSARY, demote: int = 1) -> Markdown:
-    """The glossary of symbols (``docs/glossary.md``) as Markdown, read from the file itself.
+    """The glossary of symbols (:data:`GLOSSARY`) as Markdown, read from the file itself.
 
     ``demote`` pushes its headings down that many levels, so that it sits under a notebook's
     own title (the file is shown as it is, only its headings nested).
@@ -56,13 +56,7 @@ def glossary(path: Path = GLOSSARY, demote: int = 1) -> Markdown:
     >>> glossary(demote=0).data == GLOSSARY.read_text(encoding="utf-8")
     True
     """
-    path = Path(path)
-    if not path.is_file():
-        return Markdown(
-            f"*The glossary is `docs/glossary.md` in the railnb repository (not found at `{path}`: "
-            "railnb is installed without its repository).*"
-        )
-    text = path.read_text(encoding="utf-8")
+    text = Path(path).read_text(encoding="utf-8")
     return Markdown(re.sub(r"^(#+)(?=\s)", lambda m: m.group(1) + "#" * demote, text, flags=re.M))
 
 

@@ -105,7 +105,7 @@ def test_plotted_data_is_the_physics(dash, values):
                                rtol=1e-12)
     zeta = c / (2 * math.sqrt(k * (t.rail_mass + t.sleeper_mass / t.spacing)))
     np.testing.assert_allclose(dash.winkler_peak.get_ydata(), winkler.dynamic_amplification(x, zeta), rtol=1e-12)
-    # the Winkler rail's damping ratio is ζ_W (docs/glossary.md): ζ alone is the one-spring model's
+    # the Winkler rail's damping ratio is ζ_W (railnb/data/glossary.md): ζ alone is the one-spring model's
     assert "Winkler ζ_W" in dash.readout.value and "Winkler ζ<" not in dash.readout.value
     assert {a.get_text() for a in dash.winkler_ax.texts} >= {f"ζ_W = {z:g}" for z in model_ladder.WINKLER_FAMILY}
     assert dash.speed_line.get_xdata()[0] == pytest.approx(V / c_cr, rel=1e-12)
