@@ -21,6 +21,13 @@ def test_the_glossary_is_package_data_read_from_the_package():
     assert teaching.glossary().data.startswith("## Glossary: one symbol, one meaning")
 
 
+def test_docs_points_to_the_one_glossary():
+    """One source of truth: docs/glossary.md is a pointer, not a second copy."""
+    pointer = (ROOT / "docs" / "glossary.md").read_text(encoding="utf-8")
+    assert "railnb/data/glossary.md" in pointer and len(pointer.splitlines()) < 10
+    assert "| symbol" not in pointer.lower()
+
+
 def test_answer_folds_and_tables_render():
     assert teaching.answer("It falls.", "Solution").data.startswith("<details><summary><b>Solution</b>")
     assert teaching.table_1_html().count("<tr>") == 9
