@@ -1,4 +1,4 @@
-"""Design questions beyond the paper: the worst speed and wavelength, the total load, contact loss.
+r"""Design questions beyond the paper: the worst speed and wavelength, the total load, contact loss.
 
 Two forces act on the defect (:mod:`railnb.defect`, "Which deflection, which force"): the
 **force into the track** F = h_TRACK·z (the paper's dynamic load; through the rail seat
@@ -11,8 +11,8 @@ z_max = α (m_NSM/M) ŷ(n) and ŷ(n) the peak of Table 1 (:func:`railnb.defect.p
 M = m_NSM + m_TRACK; the paper writes ζ for ŷ, railnb keeps ζ for the damping ratio).
 Since h_TRACK m_NSM/M = m_NSM ω_n²,
 
-.. math:: \\frac{F_{max}}{\\alpha} = m_{NSM}\\, \\omega_n^2\\, \\hat y(n), \\qquad
-          n = \\frac{T_1}{T_n} = \\frac{\\lambda}{V\\, T_n}.
+.. math:: \frac{F_{max}}{\alpha} = m_{NSM}\, \omega_n^2\, \hat y(n), \qquad
+          n = \frac{T_1}{T_n} = \frac{\lambda}{V\, T_n}.
 
 For a given track the speed V and the wavelength λ enter **only through n**, so the worst
 combination is the n* that maximises ŷ(n): n* = 0.6678 (Section 5 of the paper reads 2/3
@@ -115,10 +115,10 @@ class TotalLoad(NamedTuple):
 
 @lru_cache(maxsize=1)
 def worst_frequency_ratio():
-    """The frequency ratio n* at which the force into the track peaks highest on the defect.
+    r"""The frequency ratio n* at which the force into the track peaks highest on the defect.
 
-    .. math:: n^* = \\arg\\max_n \\hat y(n), \\qquad
-              \\hat y(n) = \\max_{0 \\le \\mu \\le 1} y(\\mu, n)
+    .. math:: n^* = \arg\max_n \hat y(n), \qquad
+              \hat y(n) = \max_{0 \le \mu \le 1} y(\mu, n)
 
     Returns
     -------
@@ -162,11 +162,11 @@ def _period(h, m_nsm, m_track):
 
 
 def resonance_speed(wavelength, h, m_nsm, m_track):
-    """The defect resonance speed: where a defect of wavelength λ drives the force into the
+    r"""The defect resonance speed: where a defect of wavelength λ drives the force into the
     track highest.
 
-    .. math:: V^* = \\frac{\\lambda}{n^* T_n}, \\qquad
-              T_n = 2\\pi\\sqrt{\\frac{m_{NSM} + m_{TRACK}}{h_{TRACK}}}
+    .. math:: V^* = \frac{\lambda}{n^* T_n}, \qquad
+              T_n = 2\pi\sqrt{\frac{m_{NSM} + m_{TRACK}}{h_{TRACK}}}
 
     Parameters
     ----------
@@ -208,9 +208,9 @@ def resonance_speed(wavelength, h, m_nsm, m_track):
 
 
 def worst_wavelength(speed, h, m_nsm, m_track):
-    """The defect wavelength that drives the force into the track highest at a speed.
+    r"""The defect wavelength that drives the force into the track highest at a speed.
 
-    .. math:: \\lambda^* = n^* V T_n
+    .. math:: \lambda^* = n^* V T_n
 
     Parameters
     ----------
@@ -250,10 +250,10 @@ def _peak_table():
 
 
 def fast_peak_response(n):
-    """Table 1's peak ŷ(n), interpolated from a cached table of exact values (fast).
+    r"""Table 1's peak ŷ(n), interpolated from a cached table of exact values (fast).
 
-    .. math:: \\hat y(n) \\approx \\operatorname{interp}(n;\\ n_i, \\hat y(n_i))
-              \\ (n \\le 64), \\qquad \\hat y(n) \\approx \\frac{1}{n^2 - 1}\\ (n > 64)
+    .. math:: \hat y(n) \approx \operatorname{interp}(n;\ n_i, \hat y(n_i))
+              \ (n \le 64), \qquad \hat y(n) \approx \frac{1}{n^2 - 1}\ (n > 64)
 
     Parameters
     ----------
@@ -347,11 +347,11 @@ def _n_and_scale(speed, wavelength, h, m_nsm, m_track):
 
 
 def force_per_sagitta(speed, wavelength, h, m_nsm, m_track, force="contact", *, fast=False):
-    """The largest increment of a force on the defect per unit sagitta, undamped.
+    r"""The largest increment of a force on the defect per unit sagitta, undamped.
 
-    .. math:: \\frac{P_{max}}{\\alpha} = m_{NSM}\\,\\omega_n^2 \\max_{0\\le\\mu\\le 1}
-              \\left[\\frac{m_{NSM}}{M}\\, y - \\frac{m_{TRACK}}{M}\\frac{\\cos 2\\pi\\mu}{2n^2}\\right], \\qquad
-              \\frac{F_{max}}{\\alpha} = m_{NSM}\\,\\omega_n^2\\, \\hat y(n)
+    .. math:: \frac{P_{max}}{\alpha} = m_{NSM}\,\omega_n^2 \max_{0\le\mu\le 1}
+              \left[\frac{m_{NSM}}{M}\, y - \frac{m_{TRACK}}{M}\frac{\cos 2\pi\mu}{2n^2}\right], \qquad
+              \frac{F_{max}}{\alpha} = m_{NSM}\,\omega_n^2\, \hat y(n)
 
     with m_NSM ω_n² = h_TRACK m_NSM/M and n = λ/(V T_n).
 
@@ -404,10 +404,10 @@ def force_per_sagitta(speed, wavelength, h, m_nsm, m_track, force="contact", *, 
 
 
 def passage_force_per_sagitta(speed, wavelength, h, m_nsm, m_track, force="contact", damping_ratio=0.0):
-    """The largest increment of a force over the whole passage per unit sagitta: on the defect or after it.
+    r"""The largest increment of a force over the whole passage per unit sagitta: on the defect or after it.
 
-    .. math:: \\frac{\\Delta_{max}}{\\alpha} = m_{NSM}\\,\\omega_n^2 \\max_{\\mu \\ge 0} \\frac{P}{F_0}
-              \\ \\text{or}\\ \\max_{\\mu \\ge 0} \\frac{F}{F_0}
+    .. math:: \frac{\Delta_{max}}{\alpha} = m_{NSM}\,\omega_n^2 \max_{\mu \ge 0} \frac{P}{F_0}
+              \ \text{or}\ \max_{\mu \ge 0} \frac{F}{F_0}
 
     (:func:`railnb.shock_spectrum.force_spectrum`, ``overall_max``; F₀ = α m_NSM ω_n²): what
     :func:`force_per_sagitta` gives on the defect alone, and the ringing after it besides.
@@ -449,10 +449,10 @@ def passage_force_per_sagitta(speed, wavelength, h, m_nsm, m_track, force="conta
 
 
 def force_ratio(speed, wavelength, sagitta, Q, h, m_nsm, m_track, force="contact", *, fast=False):
-    """The largest increment of a force on the defect relative to the static wheel load.
+    r"""The largest increment of a force on the defect relative to the static wheel load.
 
-    .. math:: \\frac{P_{max}}{Q}\\ \\text{or}\\ \\frac{F_{max}}{Q}
-              = \\frac{\\alpha}{Q}\\,\\frac{F_{max}}{\\alpha}\\ (\\text{:func:`force_per_sagitta`})
+    .. math:: \frac{P_{max}}{Q}\ \text{or}\ \frac{F_{max}}{Q}
+              = \frac{\alpha}{Q}\,\frac{F_{max}}{\alpha}\ (\text{:func:`force_per_sagitta`})
 
     Parameters
     ----------
@@ -510,12 +510,12 @@ def total_wheel_load(
     force="contact",
     damping_ratio=0.0,
 ):
-    """The largest load of the passage: static + semi-static + the largest dynamic increment of a force.
+    r"""The largest load of the passage: static + semi-static + the largest dynamic increment of a force.
 
-    .. math:: Q_{total} = Q + Q_I + \\Delta, \\qquad
-              Q_I = \\frac{2 I h_{CG}}{e^2} Q, \\qquad
-              \\Delta = \\alpha\\, m_{NSM}\\,\\omega_n^2 \\max_{\\mu \\ge 0} \\frac{P}{F_0}\\ (\\text{contact})
-              \\ \\text{or}\\ \\max_{\\mu \\ge 0} \\frac{F}{F_0}\\ (\\text{track})
+    .. math:: Q_{total} = Q + Q_I + \Delta, \qquad
+              Q_I = \frac{2 I h_{CG}}{e^2} Q, \qquad
+              \Delta = \alpha\, m_{NSM}\,\omega_n^2 \max_{\mu \ge 0} \frac{P}{F_0}\ (\text{contact})
+              \ \text{or}\ \max_{\mu \ge 0} \frac{F}{F_0}\ (\text{track})
 
     with F₀ = α m_NSM ω_n² and the largest P/F₀ or F/F₀ over the whole passage — on the
     defect and in the ringing after it (:func:`railnb.shock_spectrum.force_spectrum`,
@@ -583,9 +583,9 @@ def total_wheel_load(
 
 
 def sleeper_reaction(track_load, reaction_ratio):
-    """The load on the sleeper under the wheel, R = Ā · (load into the track) (Eq. 2).
+    r"""The load on the sleeper under the wheel, R = Ā · (load into the track) (Eq. 2).
 
-    .. math:: R = \\bar{A}\\, (Q + Q_I + F_{max})
+    .. math:: R = \bar{A}\, (Q + Q_I + F_{max})
 
     Parameters
     ----------
@@ -619,10 +619,10 @@ def sleeper_reaction(track_load, reaction_ratio):
 
 
 def contact_loss_sagitta(speed, wavelength, Q, h, m_nsm, m_track, damping_ratio=0.0, semi_static_load=0.0):
-    """The sagitta at which the wheel lifts off the rail somewhere on the passage.
+    r"""The sagitta at which the wheel lifts off the rail somewhere on the passage.
 
-    .. math:: \\alpha_{lift} = \\frac{Q + Q_I}{m_{NSM}\\,\\omega_n^2\\,
-              \\left|\\min_{\\mu \\ge 0} P/F_0\\right|}
+    .. math:: \alpha_{lift} = \frac{Q + Q_I}{m_{NSM}\,\omega_n^2\,
+              \left|\min_{\mu \ge 0} P/F_0\right|}
 
     The contact force is P = F₀·(P/F₀) with F₀ = α m_NSM ω_n² (linear in α), and the wheel
     loses contact when the total, Q + Q_I + P, reaches 0: on the defect or in the ringing

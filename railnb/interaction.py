@@ -1,4 +1,4 @@
-"""The wheel on a discretely supported rail with Hertz contact: the peers' model, fast.
+r"""The wheel on a discretely supported rail with Hertz contact: the peers' model, fast.
 
 The paper's model is the unsprung mass plus a participating track mass on one spring
 h_TRACK. Here the rail is a beam on discrete sleepers and the wheel touches it through a
@@ -15,12 +15,12 @@ and held at every sleeper x_j = jℓ by a rail pad (k_p, c_p) on a sleeper of ma
 (per rail seat) on a foundation (k_b, c_b: ballast and subgrade in series):
 
 .. math::
-    EJ\\, w'''' + m_r \\ddot w = P(t)\\, \\delta(x - Vt)
-        - \\sum_j R_j(t)\\, \\delta(x - x_j), \\qquad
-    R_j = k_p (w(x_j) - w_{s,j}) + c_p (\\dot w(x_j) - \\dot w_{s,j}),
+    EJ\, w'''' + m_r \ddot w = P(t)\, \delta(x - Vt)
+        - \sum_j R_j(t)\, \delta(x - x_j), \qquad
+    R_j = k_p (w(x_j) - w_{s,j}) + c_p (\dot w(x_j) - \dot w_{s,j}),
 
 .. math::
-    m_s \\ddot w_{s,j} + c_b \\dot w_{s,j} + k_b w_{s,j} = R_j .
+    m_s \ddot w_{s,j} + c_b \dot w_{s,j} + k_b w_{s,j} = R_j .
 
 The wheel, of unsprung mass m_w under the static wheel load Q (and optionally a primary
 suspension k₁, c₁ to a sprung mass m₁), rides on the rail surface w + η, with η(s) the
@@ -28,9 +28,9 @@ profile's dip under the wheel (downward positive; s the wheel's position from th
 defect's start):
 
 .. math::
-    m_w \\ddot u_w = Q - P, \\qquad
-    P = C_H\\, \\delta^{3/2}\\ \\text{for}\\ \\delta > 0,\\quad P = 0\\ \\text{otherwise},
-    \\qquad \\delta = u_w - w(x_w) - \\eta(s).
+    m_w \ddot u_w = Q - P, \qquad
+    P = C_H\, \delta^{3/2}\ \text{for}\ \delta > 0,\quad P = 0\ \text{otherwise},
+    \qquad \delta = u_w - w(x_w) - \eta(s).
 
 P is the wheel–rail **contact force**; R_j the **rail-seat force** (the pad force on the
 sleeper, what :attr:`RunResult.rail_seat_force` reports for the sleeper nearest the
@@ -175,11 +175,11 @@ def _scalar(name, value, unit, low=None, high=None, **kw):
 
 
 class DiscreteTrack:
-    """One rail on discrete sleepers: pad, sleeper mass, foundation, repeated every ℓ.
+    r"""One rail on discrete sleepers: pad, sleeper mass, foundation, repeated every ℓ.
 
-    .. math:: \\rho_{total} = \\frac{k_p k_b}{k_p + k_b}, \\qquad
-              c_{cr} = \\left(\\frac{4 k E J}{m_0^2}\\right)^{1/4}, \\quad
-              k = \\frac{\\rho_{total}}{\\ell}, \\quad m_0 = m_r + \\frac{m_s}{\\ell}
+    .. math:: \rho_{total} = \frac{k_p k_b}{k_p + k_b}, \qquad
+              c_{cr} = \left(\frac{4 k E J}{m_0^2}\right)^{1/4}, \quad
+              k = \frac{\rho_{total}}{\ell}, \quad m_0 = m_r + \frac{m_s}{\ell}
 
     Parameters
     ----------
@@ -520,10 +520,10 @@ class DiscreteTrack:
 
 
 class Wheel:
-    """The unsprung mass on the rail through a Hertz contact, optionally sprung above.
+    r"""The unsprung mass on the rail through a Hertz contact, optionally sprung above.
 
-    .. math:: P = C_H\\, \\delta^{3/2}, \\qquad
-              k_H = \\frac{dP}{d\\delta}\\Big|_Q = \\frac{3}{2} C_H^{2/3} Q^{1/3}
+    .. math:: P = C_H\, \delta^{3/2}, \qquad
+              k_H = \frac{dP}{d\delta}\Big|_Q = \frac{3}{2} C_H^{2/3} Q^{1/3}
 
     Parameters
     ----------
@@ -618,10 +618,10 @@ class Profile:
 
 
 def cosine_dip(wavelength, sagitta):
-    """The paper's isolated cosine dip.
+    r"""The paper's isolated cosine dip.
 
-    .. math:: \\eta(s) = \\frac{\\alpha}{2}\\left(1 - \\cos\\frac{2\\pi s}{\\lambda}\\right),
-              \\quad 0 \\le s \\le \\lambda
+    .. math:: \eta(s) = \frac{\alpha}{2}\left(1 - \cos\frac{2\pi s}{\lambda}\right),
+              \quad 0 \le s \le \lambda
 
     Parameters
     ----------
@@ -651,9 +651,9 @@ def cosine_dip(wavelength, sagitta):
 
 
 def dipped_joint(angle, length=6.0):
-    """A dipped rail joint: two straight ramps meeting at a kink of total angle θ.
+    r"""A dipped rail joint: two straight ramps meeting at a kink of total angle θ.
 
-    .. math:: \\eta(s) = \\frac{\\theta}{2}\\,\\min(s, L - s), \\quad 0 \\le s \\le L
+    .. math:: \eta(s) = \frac{\theta}{2}\,\min(s, L - s), \quad 0 \le s \le L
 
     The rail falls at slope θ/2 over the first half, the joint at s = L/2 turns it by
     θ (Jenkins' kink of total angle 2α; railnb writes θ, ``railnb/data/glossary.md``), whose
@@ -877,10 +877,10 @@ def _resolution(track, wheel, speed, profile, time_step):
 
 def run(track, wheel, speed, profile, sleeper_offset=0.0, *, time_step=None, before=None,
         after=3.0, contact="hertz", start="steady"):
-    """The wheel running over a profile on the discrete track: P(t) and the rest.
+    r"""The wheel running over a profile on the discrete track: P(t) and the rest.
 
-    .. math:: m_w \\ddot u_w = Q - P, \\quad
-              P = C_H \\langle u_w - w(Vt, t) - \\eta(s) \\rangle^{3/2}
+    .. math:: m_w \ddot u_w = Q - P, \quad
+              P = C_H \langle u_w - w(Vt, t) - \eta(s) \rangle^{3/2}
 
     with the rail and sleepers of :class:`DiscreteTrack` (module docstring).
 
@@ -1022,9 +1022,9 @@ def run(track, wheel, speed, profile, sleeper_offset=0.0, *, time_step=None, bef
 
 
 def moving_load(track, load, speed, distance, *, time_step=None, sleeper_offset=0.0):
-    """A constant load moving along the discrete track (no wheel, no contact).
+    r"""A constant load moving along the discrete track (no wheel, no contact).
 
-    .. math:: EJ\\, w'''' + m_r \\ddot w = Q\\, \\delta(x - Vt) - \\sum_j R_j\\,\\delta(x - x_j)
+    .. math:: EJ\, w'''' + m_r \ddot w = Q\, \delta(x - Vt) - \sum_j R_j\,\delta(x - x_j)
 
     from static equilibrium at s = 0, with sleepers at s = jℓ + sleeper_offset.
 

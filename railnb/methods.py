@@ -63,10 +63,10 @@ EISENMANN_SPEED_RANGE = (60.0 * constants.kmh, 200.0 * constants.kmh)
 
 
 def eisenmann_speed_factor(speed, *, extrapolate=False):
-    """Eisenmann's speed factor χ(V) (the sources write η, railnb's profile).
+    r"""Eisenmann's speed factor χ(V) (the sources write η, railnb's profile).
 
-    .. math:: \\chi(V) = \\begin{cases} 1 & V \\le 60\\ \\text{km/h} \\\\
-              1 + \\dfrac{V - 60}{140} & 60 < V \\le 200\\ \\text{km/h}\\end{cases}
+    .. math:: \chi(V) = \begin{cases} 1 & V \le 60\ \text{km/h} \\
+              1 + \dfrac{V - 60}{140} & 60 < V \le 200\ \text{km/h}\end{cases}
 
     with V in km/h: 1 at 60 km/h, 2 at 200 km/h.
 
@@ -121,10 +121,10 @@ def _quality(quality):
 
 
 def eisenmann_factor(speed, quality, coverage, *, extrapolate=False):
-    """Eisenmann's dynamic amplification factor of the wheel load.
+    r"""Eisenmann's dynamic amplification factor of the wheel load.
 
-    .. math:: \\frac{Q_{dyn}}{Q_{stat}} = 1 + k_\\sigma\\, q\\, \\chi(V),
-              \\qquad \\chi = 1 + \\frac{V - 60}{140} \\ (60 < V \\le 200\\ \\text{km/h})
+    .. math:: \frac{Q_{dyn}}{Q_{stat}} = 1 + k_\sigma\, q\, \chi(V),
+              \qquad \chi = 1 + \frac{V - 60}{140} \ (60 < V \le 200\ \text{km/h})
 
     (the sources write t, φ and η for k_σ, q and χ).
 
@@ -195,11 +195,11 @@ def eisenmann_load(Q, speed, quality, coverage, *, extrapolate=False):
 
 
 def equivalent_dip_angle(sagitta, wavelength):
-    """Total dip angle θ of a joint equivalent to a cosine dip: twice its largest slope.
+    r"""Total dip angle θ of a joint equivalent to a cosine dip: twice its largest slope.
 
-    .. math:: \\theta = 2 \\max_x \\left|\\frac{d}{dx}\\,
-              \\frac{\\alpha}{2}\\left(1 - \\cos\\frac{2\\pi x}{\\lambda}\\right)\\right|
-              = \\frac{2\\pi \\alpha}{\\lambda}
+    .. math:: \theta = 2 \max_x \left|\frac{d}{dx}\,
+              \frac{\alpha}{2}\left(1 - \cos\frac{2\pi x}{\lambda}\right)\right|
+              = \frac{2\pi \alpha}{\lambda}
 
     for a dip of depth (sagitta) α and wavelength λ: each side has the slope πα/λ
     (Jenkins writes 2α for θ).
@@ -245,11 +245,11 @@ def equivalent_dip_angle(sagitta, wavelength):
 
 
 def jenkins_p2(P0, dip_angle, speed, m_unsprung, m_track, k_track, c_track):
-    """Jenkins' P2 force at a dipped joint (British Rail, 1974).
+    r"""Jenkins' P2 force at a dipped joint (British Rail, 1974).
 
-    .. math:: P_2 = P_0 + \\theta\\, V \\sqrt{\\frac{M_u}{M_u + M_t}}
-              \\left[1 - \\frac{C_t\\, \\pi}{4 \\sqrt{K_t (M_u + M_t)}}\\right]
-              \\sqrt{K_t M_u}
+    .. math:: P_2 = P_0 + \theta\, V \sqrt{\frac{M_u}{M_u + M_t}}
+              \left[1 - \frac{C_t\, \pi}{4 \sqrt{K_t (M_u + M_t)}}\right]
+              \sqrt{K_t M_u}
 
     Parameters
     ----------
@@ -278,7 +278,7 @@ def jenkins_p2(P0, dip_angle, speed, m_unsprung, m_track, k_track, c_track):
     -----
     With M = M_u + M_t, ω_n = √(K_t/M) and ζ = C_t/(2√(K_t M)) the increment is
 
-    .. math:: P_2 - P_0 = \\theta\\, V\\, M_u\\, \\omega_n \\left(1 - \\frac{\\pi}{2}\\zeta\\right),
+    .. math:: P_2 - P_0 = \theta\, V\, M_u\, \omega_n \left(1 - \frac{\pi}{2}\zeta\right),
 
     the first peak of railnb's own linear model after a kink: the kink changes the
     wheel's vertical velocity by θV, the spring force then peaks at
@@ -316,10 +316,10 @@ def jenkins_p2(P0, dip_angle, speed, m_unsprung, m_track, k_track, c_track):
 
 
 def jenkins_p1(P0, dip_angle, speed, m_unsprung, m_rail, k_contact):
-    """Jenkins' P1 force at a dipped joint: the high-frequency peak (British Rail, 1974).
+    r"""Jenkins' P1 force at a dipped joint: the high-frequency peak (British Rail, 1974).
 
-    .. math:: P_1 = P_0 + \\theta\\, V
-              \\sqrt{\\frac{K_H\\, m_e}{1 + m_e / M_u}}
+    .. math:: P_1 = P_0 + \theta\, V
+              \sqrt{\frac{K_H\, m_e}{1 + m_e / M_u}}
 
     Parameters
     ----------

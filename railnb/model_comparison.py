@@ -1,4 +1,4 @@
-"""Where the paper's model holds: its contact force beside the beam model's, like with like.
+r"""Where the paper's model holds: its contact force beside the beam model's, like with like.
 
 The paper's model (Sections 3–4) is the unsprung mass m_NSM on the track's participating
 mass m_TRACK and stiffness h_TRACK: the track obeys m_TRACK·z̈ + Γż + h·z = P and the
@@ -7,10 +7,10 @@ wheel–rail **contact force** (not h·z, the force into the track). In railnb's
 form (:func:`railnb.defect.contact_force`; μ = s/λ, n = T₁/T_n, r = m_NSM/M,
 M = m_NSM + m_TRACK, y from :func:`railnb.defect.passage`, y' = dy/dμ):
 
-.. math:: \\frac{P}{\\alpha\\, m_{NSM}\\, \\omega_n^2}
-          = r \\left(y + \\frac{\\zeta\\, y'}{\\pi n}\\right)
-          - (1 - r) \\frac{c(\\mu)}{2 n^2}, \\qquad
-          c = \\cos 2\\pi\\mu \\ (0 \\le \\mu \\le 1), \\ 0 \\ \\text{after}.
+.. math:: \frac{P}{\alpha\, m_{NSM}\, \omega_n^2}
+          = r \left(y + \frac{\zeta\, y'}{\pi n}\right)
+          - (1 - r) \frac{c(\mu)}{2 n^2}, \qquad
+          c = \cos 2\pi\mu \ (0 \le \mu \le 1), \ 0 \ \text{after}.
 
 The beam model is :mod:`railnb.interaction` (rail on discrete sleepers, Hertz contact).
 "The same track" maps the discrete track onto the paper's three numbers
@@ -61,12 +61,12 @@ OneDof = track.TrackModel
 
 
 def equivalent_one_dof(track_, wheel):
-    """The paper's h_TRACK, m_TRACK, ζ and T_n for a discrete track and a wheel.
+    r"""The paper's h_TRACK, m_TRACK, ζ and T_n for a discrete track and a wheel.
 
-    .. math:: h_{TRACK} = 2\\sqrt{2} \\left(\\frac{E J \\rho_{total}^3}{\\ell^3}\\right)^{1/4},
-              \\quad m_{TRACK} = 2 m_0 L, \\quad
-              \\zeta = \\frac{\\mathrm{Im}\\, k^*(\\omega_n)/(\\omega_n \\bar A)}
-              {2\\sqrt{h_{TRACK} M}}
+    .. math:: h_{TRACK} = 2\sqrt{2} \left(\frac{E J \rho_{total}^3}{\ell^3}\right)^{1/4},
+              \quad m_{TRACK} = 2 m_0 L, \quad
+              \zeta = \frac{\mathrm{Im}\, k^*(\omega_n)/(\omega_n \bar A)}
+              {2\sqrt{h_{TRACK} M}}
 
     Parameters
     ----------
@@ -107,13 +107,13 @@ def equivalent_one_dof(track_, wheel):
 
 
 def with_track_mass(one_dof, m_track):
-    """The same paper's model with another participating mass: h_TRACK and Γ kept.
+    r"""The same paper's model with another participating mass: h_TRACK and Γ kept.
 
     The record's m₀ is scaled so that Eq. (8) gives ``m_track`` (ρ_total, the rail and the
     spacing, and so h_TRACK, unchanged); ζ is set so that Γ stays.
 
-    .. math:: T_n = 2\\pi\\sqrt{\\frac{m_{NSM} + m_{TRACK}}{h_{TRACK}}}, \\qquad
-              \\zeta = \\frac{\\Gamma}{2\\sqrt{h_{TRACK}(m_{NSM} + m_{TRACK})}}
+    .. math:: T_n = 2\pi\sqrt{\frac{m_{NSM} + m_{TRACK}}{h_{TRACK}}}, \qquad
+              \zeta = \frac{\Gamma}{2\sqrt{h_{TRACK}(m_{NSM} + m_{TRACK})}}
 
     For asking what the gap between the models owes to the mass alone (notebook 09): the
     track's spring and dampers stay, T_n and ζ follow from the new mass.
@@ -145,10 +145,10 @@ def with_track_mass(one_dof, m_track):
 
 
 def one_dof_contact_force(one_dof, speed, wavelength, sagitta, s):
-    """The paper's model's contact-force increment P(s) over a cosine dip.
+    r"""The paper's model's contact-force increment P(s) over a cosine dip.
 
-    .. math:: P = \\alpha\\, m_{NSM}\\, \\omega_n^2 \\left[ r \\left(y + \\frac{\\zeta y'}{\\pi n}
-              \\right) - (1 - r) \\frac{c(\\mu)}{2 n^2} \\right]
+    .. math:: P = \alpha\, m_{NSM}\, \omega_n^2 \left[ r \left(y + \frac{\zeta y'}{\pi n}
+              \right) - (1 - r) \frac{c(\mu)}{2 n^2} \right]
 
     Parameters
     ----------
@@ -190,10 +190,10 @@ def one_dof_contact_force(one_dof, speed, wavelength, sagitta, s):
 
 
 def one_dof_track_force(one_dof, speed, wavelength, sagitta, s):
-    """The paper's model's increment of the force into the track F(s) over a cosine dip.
+    r"""The paper's model's increment of the force into the track F(s) over a cosine dip.
 
-    .. math:: F = h_{TRACK}\\, z + \\Gamma \\dot z
-              = \\alpha\\, m_{NSM}\\, \\omega_n^2 \\left(y + \\frac{\\zeta y'}{\\pi n}\\right)
+    .. math:: F = h_{TRACK}\, z + \Gamma \dot z
+              = \alpha\, m_{NSM}\, \omega_n^2 \left(y + \frac{\zeta y'}{\pi n}\right)
 
     the spring and damper force of the track under the wheel (the paper's "dynamic
     load" h·z, with the damping of :func:`equivalent_one_dof`): what the rail seats pass
@@ -264,10 +264,10 @@ def _dip_sagitta(sagitta):
 
 def increment_ratio(track_, wheel, speed, wavelength, sagitta, *, reference="flat", after=3.0,
                     one_dof=None, **run_options):
-    """Peak contact-force increment of the paper's model over the beam model's.
+    r"""Peak contact-force increment of the paper's model over the beam model's.
 
-    .. math:: \\text{ratio} = \\frac{\\max_s P_{1DOF}(s)}{\\max_s \\left(P_{beam}(s) - P_{ref}(s)\\right)},
-              \\quad 0 \\le s \\le \\lambda + \\text{after}
+    .. math:: \text{ratio} = \frac{\max_s P_{1DOF}(s)}{\max_s \left(P_{beam}(s) - P_{ref}(s)\right)},
+              \quad 0 \le s \le \lambda + \text{after}
 
     Parameters
     ----------
