@@ -313,19 +313,11 @@ class ModelLadderDashboard(Dashboard):
         await self.background.settled(timeout)
         return self.beam
 
-    def _on_change(self, _change):
-        start = time.perf_counter()
-        before = self._limits()
-        self.update()
-        self._redraw_changed(before)
-        self.timings.append(time.perf_counter() - start)
+    def after_update(self):
+        """After each move (under the lock): the beam model is current, or scheduled for the
+        release."""
         job = self.job()
         self.background.moved(job, (job,))
-
-    def _redraw_changed(self, before):
-        """Blit, or redraw the axes whose limits changed."""
-        changed = {ax: old for ax, old, new in zip(self.fig.axes, before, self._limits()) if old != new}
-        self.redraw(full=bool(changed), axes=changed)
 
     def _set_beam(self, result):
         self.beam = result
