@@ -1,4 +1,4 @@
-"""Where the paper's model holds: its contact force beside the beam model's, like with like.
+r"""Where the paper's model holds: its contact force beside the beam model's, like with like.
 
 The paper's model (Sections 3–4) is the unsprung mass m_NSM on the track's participating
 mass m_TRACK and stiffness h_TRACK: the track obeys m_TRACK·z̈ + Γż + h·z = P and the
@@ -7,10 +7,10 @@ wheel–rail **contact force** (not h·z, the force into the track). In railnb's
 form (:func:`railnb.defect.contact_force`; μ = s/λ, n = T₁/T_n, r = m_NSM/M,
 M = m_NSM + m_TRACK, y from :func:`railnb.defect.passage`, y' = dy/dμ):
 
-.. math:: \\frac{P}{\\alpha\\, m_{NSM}\\, \\omega_n^2}
-          = r \\left(y + \\frac{\\zeta\\, y'}{\\pi n}\\right)
-          - (1 - r) \\frac{c(\\mu)}{2 n^2}, \\qquad
-          c = \\cos 2\\pi\\mu \\ (0 \\le \\mu \\le 1), \\ 0 \\ \\text{after}.
+.. math:: \frac{P}{\alpha\, m_{NSM}\, \omega_n^2}
+          = r \left(y + \frac{\zeta\, y'}{\pi n}\right)
+          - (1 - r) \frac{c(\mu)}{2 n^2}, \qquad
+          c = \cos 2\pi\mu \ (0 \le \mu \le 1), \ 0 \ \text{after}.
 
 The beam model is :mod:`railnb.interaction` (rail on discrete sleepers, Hertz contact).
 "The same track" maps the discrete track onto the paper's three numbers
@@ -45,36 +45,28 @@ from typing import NamedTuple
 
 import numpy as np
 
-from . import defect, export, interaction, track
+from . import defect, export, interaction, track, units
 from ._validation import check
+from .presets import CASE_STUDY
 
 __all__ = ["OneDof", "equivalent_one_dof", "with_track_mass", "one_dof_contact_force", "one_dof_track_force",
            "increment_ratio", "increment_map", "JointPeaks", "joint_peaks", "JointForces", "dipped_joint_forces",
            "SleeperRipple", "sleeper_ripple"]
 
 
-class OneDof(NamedTuple):
-    """The paper's model of a discrete track and wheel (:func:`equivalent_one_dof`)."""
-
-    h_track: float  #: [N/m]
-    m_track: float  #: [kg]
-    m_nsm: float  #: [kg]
-    damping_ratio: float  #: [-]
-    natural_period: float  #: [s]
-
-    @property
-    def damping(self) -> float:
-        """The track's damping Γ = 2ζ√(h_TRACK M), M = m_NSM + m_TRACK. [N·s/m]"""
-        return 2.0 * self.damping_ratio * math.sqrt(self.h_track * (self.m_nsm + self.m_track))
+#: The paper's model of a discrete track and wheel (:func:`equivalent_one_dof`): the one record of
+#: the track under the wheel, :class:`railnb.track.TrackModel`, with the damping of the track's
+#: pads and ballast.
+OneDof = track.TrackModel
 
 
 def equivalent_one_dof(track_, wheel):
-    """The paper's h_TRACK, m_TRACK, ζ and T_n for a discrete track and a wheel.
+    r"""The paper's h_TRACK, m_TRACK, ζ and T_n for a discrete track and a wheel.
 
-    .. math:: h_{TRACK} = 2\\sqrt{2} \\left(\\frac{E J \\rho_{total}^3}{\\ell^3}\\right)^{1/4},
-              \\quad m_{TRACK} = 2 m_0 L, \\quad
-              \\zeta = \\frac{\\mathrm{Im}\\, k^*(\\omega_n)/(\\omega_n \\bar A)}
-              {2\\sqrt{h_{TRACK} M}}
+    .. math:: h_{TRACK} = 2\sqrt{2} \left(\frac{E J \rho_{total}^3}{\ell^3}\right)^{1/4},
+              \quad m_{TRACK} = 2 m_0 L, \quad
+              \zeta = \frac{\mathrm{Im}\, k^*(\omega_n)/(\omega_n \bar A)}
+              {2\sqrt{h_{TRACK} M}}
 
     Parameters
     ----------
@@ -103,23 +95,25 @@ def equivalent_one_dof(track_, wheel):
     if not isinstance(wheel, interaction.Wheel):
         raise TypeError(f"wheel must be a Wheel; got {type(wheel).__name__}")
     t = track_
-    rho = t.rho_total
-    h = float(track.dynamic_stiffness(t.E, t.J, rho, t.spacing))
-    m_track = float(track.participating_mass(t.smeared_mass, t.E, t.J, rho, t.spacing))
-    M = wheel.mass + m_track
+    # the pad (and sleeper) and the foundation in series: ρ_total, Eq. (3)
+    one = track.track_model([t.pad_stiffness, t.foundation_stiffness], t.E, t.J, t.spacing, t.smeared_mass,
+                            wheel.mass)
+    h, M = one.h_track, one.moving_mass
     w = math.sqrt(h / M)
     kp, kb = t.pad_stiffness + 1j * w * t.pad_damping, t.foundation_stiffness + 1j * w * t.foundation_damping
     c_eq = (kp * kb / (kp + kb)).imag / w
-    gamma = c_eq / float(track.static_reaction_ratio(t.E, t.J, rho, t.spacing))
-    zeta = gamma / (2 * math.sqrt(h * M))
-    return OneDof(h, m_track, wheel.mass, zeta, 2 * math.pi / w)
+    gamma = c_eq / one.reaction_ratio
+    return one._replace(damping_ratio=gamma / (2 * math.sqrt(h * M)))
 
 
 def with_track_mass(one_dof, m_track):
-    """The same paper's model with another participating mass: h_TRACK and Γ kept.
+    r"""The same paper's model with another participating mass: h_TRACK and Γ kept.
 
-    .. math:: T_n = 2\\pi\\sqrt{\\frac{m_{NSM} + m_{TRACK}}{h_{TRACK}}}, \\qquad
-              \\zeta = \\frac{\\Gamma}{2\\sqrt{h_{TRACK}(m_{NSM} + m_{TRACK})}}
+    The record's m₀ is scaled so that Eq. (8) gives ``m_track`` (ρ_total, the rail and the
+    spacing, and so h_TRACK, unchanged); ζ is set so that Γ stays.
+
+    .. math:: T_n = 2\pi\sqrt{\frac{m_{NSM} + m_{TRACK}}{h_{TRACK}}}, \qquad
+              \zeta = \frac{\Gamma}{2\sqrt{h_{TRACK}(m_{NSM} + m_{TRACK})}}
 
     For asking what the gap between the models owes to the mass alone (notebook 09): the
     track's spring and dampers stay, T_n and ζ follow from the new mass.
@@ -137,22 +131,24 @@ def with_track_mass(one_dof, m_track):
 
     Examples
     --------
-    >>> d = OneDof(85.396e6, 426.0, 1000.0, 0.17, 0.02568)
+    >>> from railnb.presets import CASE_STUDY
+    >>> d = CASE_STUDY.track_model._replace(damping_ratio=0.17)
     >>> half = with_track_mass(d, 213.0)
     >>> round(half.natural_period * 1e3, 2), round(half.damping / d.damping, 12)
     (23.68, 1.0)
     """
     m_track = float(check("m_track", m_track, "kg", 0.0))
-    M = one_dof.m_nsm + m_track
-    return one_dof._replace(m_track=m_track, natural_period=2.0 * math.pi * math.sqrt(M / one_dof.h_track),
-                            damping_ratio=one_dof.damping / (2.0 * math.sqrt(one_dof.h_track * M)))
+    d = one_dof
+    m0 = m_track / track.participating_mass(1.0, d.E, d.J, d.rho, d.spacing)  # m_TRACK = 2 m₀ L, Eq. (8)
+    M = d.m_nsm + m_track
+    return d._replace(m0=m0, damping_ratio=d.damping / (2.0 * math.sqrt(d.h_track * M)))
 
 
 def one_dof_contact_force(one_dof, speed, wavelength, sagitta, s):
-    """The paper's model's contact-force increment P(s) over a cosine dip.
+    r"""The paper's model's contact-force increment P(s) over a cosine dip.
 
-    .. math:: P = \\alpha\\, m_{NSM}\\, \\omega_n^2 \\left[ r \\left(y + \\frac{\\zeta y'}{\\pi n}
-              \\right) - (1 - r) \\frac{c(\\mu)}{2 n^2} \\right]
+    .. math:: P = \alpha\, m_{NSM}\, \omega_n^2 \left[ r \left(y + \frac{\zeta y'}{\pi n}
+              \right) - (1 - r) \frac{c(\mu)}{2 n^2} \right]
 
     Parameters
     ----------
@@ -182,7 +178,8 @@ def one_dof_contact_force(one_dof, speed, wavelength, sagitta, s):
     At the dip's start y = y' = 0: only the track mass's share of the wheel's inertia,
     P(0) = −(1 − r)·m_NSM·α·ω₁²/2 with ω₁ = 2πV/λ:
 
-    >>> d = OneDof(85.396e6, 426.0, 1000.0, 0.0, 0.02572)
+    >>> from railnb.presets import CASE_STUDY
+    >>> d = CASE_STUDY.track_model
     >>> round(float(one_dof_contact_force(d, 10.0, 60.0, 1e-2, 0.0)), 2)
     -1.64
     """
@@ -193,10 +190,10 @@ def one_dof_contact_force(one_dof, speed, wavelength, sagitta, s):
 
 
 def one_dof_track_force(one_dof, speed, wavelength, sagitta, s):
-    """The paper's model's increment of the force into the track F(s) over a cosine dip.
+    r"""The paper's model's increment of the force into the track F(s) over a cosine dip.
 
-    .. math:: F = h_{TRACK}\\, z + \\Gamma \\dot z
-              = \\alpha\\, m_{NSM}\\, \\omega_n^2 \\left(y + \\frac{\\zeta y'}{\\pi n}\\right)
+    .. math:: F = h_{TRACK}\, z + \Gamma \dot z
+              = \alpha\, m_{NSM}\, \omega_n^2 \left(y + \frac{\zeta y'}{\pi n}\right)
 
     the spring and damper force of the track under the wheel (the paper's "dynamic
     load" h·z, with the damping of :func:`equivalent_one_dof`): what the rail seats pass
@@ -232,13 +229,14 @@ def one_dof_track_force(one_dof, speed, wavelength, sagitta, s):
     the track is h_TRACK·z = F₀·y(1, 2.5) = −F₀/5.25, 11.4 kN up for a 1 mm dip:
 
     >>> import math
-    >>> d = OneDof(85.396e6, 426.0, 1000.0, 0.0, 0.02572)
+    >>> from railnb.presets import CASE_STUDY
+    >>> d = CASE_STUDY.track_model
     >>> V = 300 / 3.6
     >>> lam = 2.5 * V * d.natural_period
     >>> F = float(one_dof_track_force(d, V, lam, 1e-3, lam))
     >>> f0 = 1e-3 * d.m_nsm * (2 * math.pi / d.natural_period) ** 2
     >>> round(F / 1e3, 2), round(F / f0 * 5.25, 9)
-    (-11.37, -1.0)
+    (-11.41, -1.0)
     """
     s, mu, n, f0 = _on_the_dip(one_dof, speed, wavelength, sagitta, s)
     out = f0 * defect.track_force(mu, n, one_dof.damping_ratio)
@@ -266,10 +264,10 @@ def _dip_sagitta(sagitta):
 
 def increment_ratio(track_, wheel, speed, wavelength, sagitta, *, reference="flat", after=3.0,
                     one_dof=None, **run_options):
-    """Peak contact-force increment of the paper's model over the beam model's.
+    r"""Peak contact-force increment of the paper's model over the beam model's.
 
-    .. math:: \\text{ratio} = \\frac{\\max_s P_{1DOF}(s)}{\\max_s \\left(P_{beam}(s) - P_{ref}(s)\\right)},
-              \\quad 0 \\le s \\le \\lambda + \\text{after}
+    .. math:: \text{ratio} = \frac{\max_s P_{1DOF}(s)}{\max_s \left(P_{beam}(s) - P_{ref}(s)\right)},
+              \quad 0 \le s \le \lambda + \text{after}
 
     Parameters
     ----------
@@ -345,7 +343,11 @@ def _cell(args):
 
 def increment_map(track_, wheel, speeds, wavelengths, sagitta, *, client=None, max_workers=None,
                   progress=None, **run_options):
-    """The ratio of :func:`increment_ratio` over speed × wavelength, run in parallel.
+    """The ratio of :func:`increment_ratio` over wavelength × speed, run in parallel.
+
+    Rows are wavelengths and columns speeds, the orientation of :attr:`IncrementMap.ratio`
+    and of the map's CSV (and of ``pcolormesh(speeds, wavelengths, ratio)``).
+    :func:`compute_increment_map` calls it for a case and returns the map as data.
 
     Parameters
     ----------
@@ -370,7 +372,7 @@ def increment_map(track_, wheel, speeds, wavelengths, sagitta, *, client=None, m
     Returns
     -------
     ndarray
-        ratio[i, j] for speeds[i], wavelengths[j]; NaN where the beam model refused
+        ratio[i, j] at wavelengths[i], speeds[j]; NaN where the beam model refused
         the settings (its ValueError says why when run alone). [-]
 
     Notes
@@ -419,17 +421,26 @@ def increment_map(track_, wheel, speeds, wavelengths, sagitta, *, client=None, m
                     out[i] = value
                     if progress:
                         progress(i + 1, total)
-    return out.reshape(V.size, L.size)
+    # the cells ran speed by speed (the slow ones, low speed and long dips, spread over the run);
+    # the map's rows are wavelengths
+    return np.ascontiguousarray(out.reshape(V.size, L.size).T)
 
 
 # -- the map over speed × wavelength, as data -------------------------------------------------------
 
-__all__ += ["IncrementMap", "MAP_FILE", "MapBorder", "read_increment_map", "write_increment_map", "trusted_wavelengths",
-            "paper_model_border"]
+__all__ += ["IncrementMap", "MAP_FILE", "MAP_SPEEDS_KMH", "MAP_WAVELENGTHS", "MAP_SAGITTA", "MapBorder",
+            "map_track_and_wheel", "compute_increment_map", "read_increment_map", "write_increment_map",
+            "trusted_wavelengths", "paper_model_border"]
 
 #: The shipped map of notebook 09 (package data): the case study's track and wheel, a 1 mm dip,
 #: 50–400 km/h × 1–40 m, written by ``python -m scripts.increment_map``.
 MAP_FILE = Path(__file__).resolve().parent / "data" / "increment_map.csv"
+#: The shipped map's speeds. [km/h]
+MAP_SPEEDS_KMH = np.arange(50.0, 401.0, 25.0)
+#: Its wavelengths, log-spaced: the paper's model parts from the beam model at short dips. [m]
+MAP_WAVELENGTHS = np.round(np.geomspace(1.0, 40.0, 14), 3)
+#: Its sagitta: 1 mm, the default of notebook 09's sliders. [m]
+MAP_SAGITTA = 1e-3
 
 
 class IncrementMap(NamedTuple):
@@ -442,6 +453,54 @@ class IncrementMap(NamedTuple):
     wheel_mass: float  #: [kg]
     wheel_load: float  #: [N]
 
+
+
+def map_track_and_wheel(case=CASE_STUDY):
+    """The track and wheel of a case's map: ``case``'s, as :meth:`DiscreteTrack.from_case
+    <railnb.interaction.DiscreteTrack.from_case>` maps its layers, and its m_NSM and Q (no
+    primary suspension).
+
+    Examples
+    --------
+    >>> t, w = map_track_and_wheel()
+    >>> round(t.rho_total / 1e6, 2), w.mass, w.load
+    (30.34, 1000.0, 112500.0)
+    """
+    return interaction.DiscreteTrack.from_case(case), interaction.Wheel(case.m_nsm, case.Q)
+
+
+def compute_increment_map(speeds_kmh=MAP_SPEEDS_KMH, wavelengths=MAP_WAVELENGTHS, sagitta=MAP_SAGITTA, *,
+                          case=CASE_STUDY, progress=None, max_workers=None, client=None):
+    """The map of a case as data: :func:`increment_map` on its track and wheel (:func:`map_track_and_wheel`).
+
+    By default the shipped map's grid (:data:`MAP_SPEEDS_KMH` × :data:`MAP_WAVELENGTHS`,
+    :data:`MAP_SAGITTA`) on the case study: what ``python -m scripts.increment_map`` writes to
+    :data:`MAP_FILE`.
+
+    Parameters
+    ----------
+    speeds_kmh : array_like
+        1-D, > 0. [km/h]
+    wavelengths : array_like
+        1-D, > 0. [m]
+    sagitta : float
+        α, > 0. [m]
+    case : railnb.presets.CaseStudy, optional
+        Whose track and wheel; default the paper's case study.
+    progress, max_workers, client
+        As :func:`increment_map`.
+
+    Returns
+    -------
+    IncrementMap
+        ``ratio[i, j]`` at ``wavelength[i]``, ``speed_kmh[j]``, the speeds as given.
+    """
+    t, w = map_track_and_wheel(case)
+    V = np.asarray(speeds_kmh, dtype=float)
+    lam = np.asarray(wavelengths, dtype=float)
+    ratio = increment_map(t, w, units.kmh_to_ms(V), lam, sagitta, progress=progress, max_workers=max_workers,
+                          client=client)
+    return IncrementMap(V, lam, ratio, float(sagitta), w.mass, w.load)
 
 
 def write_increment_map(path, data):
@@ -514,8 +573,6 @@ def _border(path, tolerance):
 
 def _map_track_and_wheel(data):
     """The track and wheel a shipped map is for: the case study's, as the map's own wheel says."""
-    from .presets import CASE_STUDY
-
     return interaction.DiscreteTrack.from_case(CASE_STUDY), interaction.Wheel(data.wheel_mass, data.wheel_load)
 
 

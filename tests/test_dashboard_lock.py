@@ -56,7 +56,7 @@ def test_the_beam_models_result_is_shown_under_the_lock_while_a_slider_moves():
         result = d.compute_beam()  # the slow result, for the present settings
         seen.clear()
         name, value = _first_slider(d)
-        thread = threading.Thread(target=lambda: d._accept(result))
+        thread = threading.Thread(target=lambda: d._accept_beam(result.job, result, result.seconds))
         with d.lock:  # the slider's move holds the lock: the result waits for it
             thread.start()
             thread.join(0.2)

@@ -19,11 +19,11 @@ import numpy as np
 import pytest
 
 from railnb import export, interaction, model_comparison, track, units, winkler
-from railnb.dashboards import _ladder_runs, model_ladder
+from railnb.dashboards import _background, _ladder_runs, model_ladder
 from railnb.dashboards.model_ladder import ModelLadderDashboard
 from railnb.presets import CASE_STUDY, LAYER_NAMES
 
-SHIPPED_MAP = model_ladder.MAP_FILE
+SHIPPED_MAP = model_comparison.MAP_FILE
 FAST = {"speed": 360.0, "wavelength": 2.5}  # a short run: ~2000 steps
 
 
@@ -105,7 +105,7 @@ def test_plotted_data_is_the_physics(dash, values):
                                rtol=1e-12)
     zeta = c / (2 * math.sqrt(k * (t.rail_mass + t.sleeper_mass / t.spacing)))
     np.testing.assert_allclose(dash.winkler_peak.get_ydata(), winkler.dynamic_amplification(x, zeta), rtol=1e-12)
-    # the Winkler rail's damping ratio is ζ_W (docs/glossary.md): ζ alone is the one-spring model's
+    # the Winkler rail's damping ratio is ζ_W (railnb/data/glossary.md): ζ alone is the one-spring model's
     assert "Winkler ζ_W" in dash.readout.value and "Winkler ζ<" not in dash.readout.value
     assert {a.get_text() for a in dash.winkler_ax.texts} >= {f"ζ_W = {z:g}" for z in model_ladder.WINKLER_FAMILY}
     assert dash.speed_line.get_xdata()[0] == pytest.approx(V / c_cr, rel=1e-12)
@@ -248,7 +248,7 @@ def test_release_in_an_event_loop_computes_once_in_the_workers():
             assert len(d.beam_timings) == shown_before + 1  # the superseded result was dropped
             assert d.beam_state == "current" and "up to date" in d.beam_status.value
             assert d.beam_contact.get_alpha() == 1.0
-            here = model_ladder._compute_here(beam.job)
+            here = _ladder_runs.compute(beam.job)
             # to rounding: the workers' BLAS may run on another number of threads
             np.testing.assert_allclose(beam.dip.contact_force, here.dip.contact_force, rtol=1e-12)
             np.testing.assert_allclose(beam.flat.contact_force, here.flat.contact_force, rtol=1e-12)
@@ -262,7 +262,7 @@ def test_compute_in_the_workers_is_the_same_as_here(dash):
     dash.set(**FAST, sagitta=1.2)
     beam = dash.compute_beam(workers=True)
     assert beam.job == dash.job() and dash.beam_state == "current"
-    here = model_ladder._compute_here(beam.job)
+    here = _ladder_runs.compute(beam.job)
     np.testing.assert_allclose(beam.dip.contact_force, here.dip.contact_force, rtol=1e-12)
     np.testing.assert_allclose(beam.flat.rail_seat_force, here.flat.rail_seat_force, rtol=1e-12)
     dash.set(sagitta=1.0)
@@ -273,19 +273,19 @@ def test_trusted_wavelengths():
                       [0.95, 1.2, 0.99],
                       [1.0, 0.98, np.nan],
                       [1.02, 1.0, 1.0]])
-    data = model_ladder.IncrementMap(np.array([100.0, 200.0, 300.0]), np.array([1.0, 2.0, 4.0, 8.0]), ratio,
+    data = model_comparison.IncrementMap(np.array([100.0, 200.0, 300.0]), np.array([1.0, 2.0, 4.0, 8.0]), ratio,
                                      1e-3, 1000.0, 112.5e3)
-    np.testing.assert_array_equal(model_ladder.trusted_wavelengths(data), [2.0, 4.0, 8.0])
+    np.testing.assert_array_equal(model_comparison.trusted_wavelengths(data), [2.0, 4.0, 8.0])
     data = data._replace(ratio=np.where(np.arange(4)[:, None] == 3, 0.5, ratio))
-    assert np.isnan(model_ladder.trusted_wavelengths(data)).all()
+    assert np.isnan(model_comparison.trusted_wavelengths(data)).all()
 
 
 def test_map_round_trip_and_plot(tmp_path):
-    data = model_ladder.IncrementMap(np.array([100.0, 200.0, 300.0]), np.array([1.0, 2.0]),
+    data = model_comparison.IncrementMap(np.array([100.0, 200.0, 300.0]), np.array([1.0, 2.0]),
                                      np.array([[0.5, 0.9, 1.1], [1.0, 1.05, np.nan]]), 1e-3, 1000.0, 112.5e3)
-    path = model_ladder.write_increment_map(tmp_path / "m.csv", data)
+    path = model_comparison.write_increment_map(tmp_path / "m.csv", data)
     assert export.read_csv(path)["ratio"][0] == "-"
-    back = model_ladder.read_increment_map(path)
+    back = model_comparison.read_increment_map(path)
     for a, b in zip(back, data):
         np.testing.assert_array_equal(a, b)
     ax = model_ladder.plot_increment_map(back, h_track=CASE_STUDY.h_track, m_nsm=CASE_STUDY.m_nsm,
@@ -297,17 +297,17 @@ def test_map_round_trip_and_plot(tmp_path):
 @pytest.mark.skipif(not SHIPPED_MAP.is_file(), reason="the map is made by scripts/increment_map.py")
 def test_shipped_map_is_what_its_script_computes_now():
     """The grid, the case and a few cells of railnb/data/increment_map.csv, recomputed."""
-    data = model_ladder.read_increment_map(SHIPPED_MAP)
-    np.testing.assert_array_equal(data.speed_kmh, model_ladder.MAP_SPEEDS_KMH)
-    np.testing.assert_array_equal(data.wavelength, model_ladder.MAP_WAVELENGTHS)
-    assert (data.sagitta, data.wheel_mass, data.wheel_load) == (model_ladder.MAP_SAGITTA, CASE_STUDY.m_nsm,
+    data = model_comparison.read_increment_map(SHIPPED_MAP)
+    np.testing.assert_array_equal(data.speed_kmh, model_comparison.MAP_SPEEDS_KMH)
+    np.testing.assert_array_equal(data.wavelength, model_comparison.MAP_WAVELENGTHS)
+    assert (data.sagitta, data.wheel_mass, data.wheel_load) == (model_comparison.MAP_SAGITTA, CASE_STUDY.m_nsm,
                                                                 CASE_STUDY.Q)
     assert np.isfinite(data.ratio).all()
     cells = [(-1, 0), (-1, 3), (-3, 5)]  # the fastest runs: 400, 325 km/h at short dips
     speeds = [data.speed_kmh[j] for j, _ in cells]
     lams = [data.wavelength[i] for _, i in cells]
     for (j, i), V, lam in zip(cells, speeds, lams):
-        again = model_ladder.increment_map([V], [lam], data.sagitta, max_workers=1).ratio[0, 0]
+        again = model_comparison.compute_increment_map([V], [lam], data.sagitta, max_workers=1).ratio[0, 0]
         assert again == pytest.approx(data.ratio[i, j], rel=1e-6), (V, lam)
 
 
@@ -315,7 +315,7 @@ def test_shipped_map_is_what_its_script_computes_now():
 def test_workers_ignore_interrupts_and_yield_to_the_kernel():
     """The beam model's worker processes leave Ctrl-C to the kernel and run at a lower
     priority (a slider step a person makes comes first)."""
-    pool = model_ladder._pool()
+    pool = _background.pool()
     assert pool.submit(os.nice, 0).result(timeout=120) == min(os.nice(0) + _ladder_runs.NICENESS, 19)
     assert pool.submit(signal.getsignal, signal.SIGINT).result(timeout=120) is signal.SIG_IGN
 
@@ -326,7 +326,7 @@ def test_a_wheel_still_flying_at_the_runs_end_runs_on_until_it_lands(dash):
     long at a time, until it has landed, and the comparison keeps its window."""
     dash.set(speed=400.0, wavelength=3.0, sagitta=10.0)
     try:
-        beam = model_ladder._compute_here(dash.job())
+        beam = _ladder_runs.compute(dash.job())
         assert beam.dip is not None and beam.dip.s[-1] > beam.flat.s[-1]
         assert not beam.dip.lost_contact[-1] and len(beam.dip.landing_forces) == len(beam.dip.flights)
         cmp = dash.beam_comparison(beam)
@@ -338,7 +338,7 @@ def test_a_wheel_still_flying_at_the_runs_end_runs_on_until_it_lands(dash):
 def test_notebook_09_still_figures_draw_the_physics():
     """plot_contact_loss, plot_dipped_joint and plot_sleeper_ripple draw what railnb computed,
     line for line (notebook 09's three still figures)."""
-    t, w = model_ladder.map_track_and_wheel()
+    t, w = model_comparison.map_track_and_wheel()
     V = 300 / 3.6
     run = interaction.run(t, w, V, interaction.cosine_dip(1.0, 4e-3))
     Q = w.load
