@@ -1,4 +1,4 @@
-"""Design questions beyond the paper: the worst speed and wavelength, the total load, contact loss.
+r"""Design questions beyond the paper: the worst speed and wavelength, the total load, contact loss.
 
 Two forces act on the defect (:mod:`railnb.defect`, "Which deflection, which force"): the
 **force into the track** F = h_TRACK·z (the paper's dynamic load; through the rail seat
@@ -11,8 +11,8 @@ z_max = α (m_NSM/M) ŷ(n) and ŷ(n) the peak of Table 1 (:func:`railnb.defect.p
 M = m_NSM + m_TRACK; the paper writes ζ for ŷ, railnb keeps ζ for the damping ratio).
 Since h_TRACK m_NSM/M = m_NSM ω_n²,
 
-.. math:: \\frac{F_{max}}{\\alpha} = m_{NSM}\\, \\omega_n^2\\, \\hat y(n), \\qquad
-          n = \\frac{T_1}{T_n} = \\frac{\\lambda}{V\\, T_n}.
+.. math:: \frac{F_{max}}{\alpha} = m_{NSM}\, \omega_n^2\, \hat y(n), \qquad
+          n = \frac{T_1}{T_n} = \frac{\lambda}{V\, T_n}.
 
 For a given track the speed V and the wavelength λ enter **only through n**, so the worst
 combination is the n* that maximises ŷ(n): n* = 0.6678 (Section 5 of the paper reads 2/3
@@ -29,7 +29,8 @@ grows like (V/λ)² without bound as the dip gets shorter or the train faster, u
 wheel loses contact (:func:`contact_loss_sagitta`).
 
 The total load on the wheel adds the static load Q, the semi-static load in a curve Q_I
-(:func:`railnb.loads.semi_static_load`, I the cant deficiency) and the dynamic increment;
+(:func:`railnb.loads.semi_static_load`, I the cant deficiency) and the largest dynamic increment
+of the passage, on the defect or in the ringing after it (:func:`passage_force_per_sagitta`);
 the sleeper under the wheel takes the share Ā of the force into the track (Eq. 2,
 :func:`railnb.track.static_reaction_ratio`).
 
@@ -66,7 +67,6 @@ from .presets import CASE_STUDY
 
 __all__ = [
     "ILLUSTRATIVE_CURVE",
-    "TrackProperties",
     "TotalLoad",
     "FORCES",
     "worst_frequency_ratio",
@@ -75,6 +75,7 @@ __all__ = [
     "fast_peak_response",
     "track_properties",
     "force_per_sagitta",
+    "passage_force_per_sagitta",
     "force_ratio",
     "total_wheel_load",
     "sleeper_reaction",
@@ -93,21 +94,6 @@ TABLE_N_MAX = 64.0
 FORCES = shock_spectrum.FORCES
 
 
-class TrackProperties(NamedTuple):
-    """What the wheel sees of a track built from layers (Eq. 3 and Eq. 8)."""
-
-    #: ρ_total of the layers in series. [N/m]
-    rho: object
-    #: Dynamic stiffness h_TRACK. [N/m]
-    h: object
-    #: Participating track mass m_TRACK. [kg]
-    m_track: object
-    #: Share Ā of the wheel load on the sleeper under the wheel. [-]
-    reaction_ratio: object
-    #: Natural period T_n with the given m_NSM. [s]
-    natural_period: object
-
-
 class TotalLoad(NamedTuple):
     """The wheel load and its parts. [N]"""
 
@@ -115,7 +101,8 @@ class TotalLoad(NamedTuple):
     static: object
     #: Semi-static increment in a curve, Q_I. [N]
     semi_static: object
-    #: Dynamic increment on the defect of the force named by ``force``. [N]
+    #: Dynamic increment of the force named by ``force``: its largest over the passage, on the
+    #: defect or in the ringing after it. [N]
     dynamic: object
     #: Their sum. [N]
     total: object
@@ -128,10 +115,10 @@ class TotalLoad(NamedTuple):
 
 @lru_cache(maxsize=1)
 def worst_frequency_ratio():
-    """The frequency ratio n* at which the force into the track peaks highest on the defect.
+    r"""The frequency ratio n* at which the force into the track peaks highest on the defect.
 
-    .. math:: n^* = \\arg\\max_n \\hat y(n), \\qquad
-              \\hat y(n) = \\max_{0 \\le \\mu \\le 1} y(\\mu, n)
+    .. math:: n^* = \arg\max_n \hat y(n), \qquad
+              \hat y(n) = \max_{0 \le \mu \le 1} y(\mu, n)
 
     Returns
     -------
@@ -175,11 +162,11 @@ def _period(h, m_nsm, m_track):
 
 
 def resonance_speed(wavelength, h, m_nsm, m_track):
-    """The defect resonance speed: where a defect of wavelength λ drives the force into the
+    r"""The defect resonance speed: where a defect of wavelength λ drives the force into the
     track highest.
 
-    .. math:: V^* = \\frac{\\lambda}{n^* T_n}, \\qquad
-              T_n = 2\\pi\\sqrt{\\frac{m_{NSM} + m_{TRACK}}{h_{TRACK}}}
+    .. math:: V^* = \frac{\lambda}{n^* T_n}, \qquad
+              T_n = 2\pi\sqrt{\frac{m_{NSM} + m_{TRACK}}{h_{TRACK}}}
 
     Parameters
     ----------
@@ -221,9 +208,9 @@ def resonance_speed(wavelength, h, m_nsm, m_track):
 
 
 def worst_wavelength(speed, h, m_nsm, m_track):
-    """The defect wavelength that drives the force into the track highest at a speed.
+    r"""The defect wavelength that drives the force into the track highest at a speed.
 
-    .. math:: \\lambda^* = n^* V T_n
+    .. math:: \lambda^* = n^* V T_n
 
     Parameters
     ----------
@@ -263,10 +250,10 @@ def _peak_table():
 
 
 def fast_peak_response(n):
-    """Table 1's peak ŷ(n), interpolated from a cached table of exact values (fast).
+    r"""Table 1's peak ŷ(n), interpolated from a cached table of exact values (fast).
 
-    .. math:: \\hat y(n) \\approx \\operatorname{interp}(n;\\ n_i, \\hat y(n_i))
-              \\ (n \\le 64), \\qquad \\hat y(n) \\approx \\frac{1}{n^2 - 1}\\ (n > 64)
+    .. math:: \hat y(n) \approx \operatorname{interp}(n;\ n_i, \hat y(n_i))
+              \ (n \le 64), \qquad \hat y(n) \approx \frac{1}{n^2 - 1}\ (n > 64)
 
     Parameters
     ----------
@@ -306,11 +293,12 @@ def _fast_peak(n):
 def track_properties(
     layers, m_nsm, m0=CASE_STUDY.m0, E=CASE_STUDY.E, J=CASE_STUDY.J, spacing=CASE_STUDY.spacing
 ):
-    """ρ_total, h_TRACK, m_TRACK, Ā and T_n of a track built from its layers.
+    """:func:`railnb.track.track_model` with the case study's rail, sleepers and m₀ as defaults.
 
-    .. math:: \\frac{1}{\\rho} = \\sum_i \\frac{1}{\\rho_i}, \\quad
-              h_{TRACK} = 2\\sqrt{2}\\left(\\frac{E J \\rho^3}{\\ell^3}\\right)^{1/4}, \\quad
-              m_{TRACK} = 2\\sqrt{2}\\, m_0 \\left(\\frac{E J \\ell}{\\rho}\\right)^{1/4}
+    A thin alias for the calls that vary only the layers and the unsprung mass (notebooks
+    01–08 and their tests): the one chain layers → ρ_total → h_TRACK, m_TRACK → T_n lives in
+    :func:`railnb.track.track_model`, whose floor is below the presets and so cannot default
+    to the case study.
 
     Parameters
     ----------
@@ -326,24 +314,19 @@ def track_properties(
 
     Returns
     -------
-    TrackProperties
-        ``rho`` [N/m], ``h`` [N/m], ``m_track`` [kg], ``reaction_ratio`` [-],
-        ``natural_period`` [s].
+    railnb.track.TrackModel
+        ``rho`` [N/m] and the derived ``h_track`` [N/m], ``m_track`` [kg],
+        ``reaction_ratio`` [-], ``natural_period`` [s], ``moving_mass`` [kg], ``mass_ratio`` [-].
 
     Examples
     --------
     The case study's layers give back its h_TRACK = 8539.6 t/m and m_TRACK = 0.426 t:
 
     >>> p = track_properties(CASE_STUDY.layers, CASE_STUDY.m_nsm)
-    >>> round(p.h / 1e4, 1), round(p.m_track, 1), round(p.reaction_ratio, 4)
+    >>> round(p.h_track / 1e4, 1), round(p.m_track, 1), round(p.reaction_ratio, 4)
     (8539.6, 426.0, 0.3553)
     """
-    rho = track.total_stiffness(layers)
-    h = track.dynamic_stiffness(E, J, rho, spacing)
-    m_track = track.participating_mass(m0, E, J, rho, spacing)
-    ratio = track.static_reaction_ratio(E, J, rho, spacing)
-    period = track.natural_period(h, m_nsm, m_track)
-    return TrackProperties(rho, h, m_track, ratio, period)
+    return track.track_model(layers, E, J, spacing, m0, m_nsm)
 
 
 # -- loads ------------------------------------------------------------------------------------
@@ -364,11 +347,11 @@ def _n_and_scale(speed, wavelength, h, m_nsm, m_track):
 
 
 def force_per_sagitta(speed, wavelength, h, m_nsm, m_track, force="contact", *, fast=False):
-    """The largest increment of a force on the defect per unit sagitta, undamped.
+    r"""The largest increment of a force on the defect per unit sagitta, undamped.
 
-    .. math:: \\frac{P_{max}}{\\alpha} = m_{NSM}\\,\\omega_n^2 \\max_{0\\le\\mu\\le 1}
-              \\left[\\frac{m_{NSM}}{M}\\, y - \\frac{m_{TRACK}}{M}\\frac{\\cos 2\\pi\\mu}{2n^2}\\right], \\qquad
-              \\frac{F_{max}}{\\alpha} = m_{NSM}\\,\\omega_n^2\\, \\hat y(n)
+    .. math:: \frac{P_{max}}{\alpha} = m_{NSM}\,\omega_n^2 \max_{0\le\mu\le 1}
+              \left[\frac{m_{NSM}}{M}\, y - \frac{m_{TRACK}}{M}\frac{\cos 2\pi\mu}{2n^2}\right], \qquad
+              \frac{F_{max}}{\alpha} = m_{NSM}\,\omega_n^2\, \hat y(n)
 
     with m_NSM ω_n² = h_TRACK m_NSM/M and n = λ/(V T_n).
 
@@ -420,11 +403,56 @@ def force_per_sagitta(speed, wavelength, h, m_nsm, m_track, force="contact", *, 
     return as_output(scale * np.asarray(peak))
 
 
-def force_ratio(speed, wavelength, sagitta, Q, h, m_nsm, m_track, force="contact", *, fast=False):
-    """The largest increment of a force on the defect relative to the static wheel load.
+def passage_force_per_sagitta(speed, wavelength, h, m_nsm, m_track, force="contact", damping_ratio=0.0):
+    r"""The largest increment of a force over the whole passage per unit sagitta: on the defect or after it.
 
-    .. math:: \\frac{P_{max}}{Q}\\ \\text{or}\\ \\frac{F_{max}}{Q}
-              = \\frac{\\alpha}{Q}\\,\\frac{F_{max}}{\\alpha}\\ (\\text{:func:`force_per_sagitta`})
+    .. math:: \frac{\Delta_{max}}{\alpha} = m_{NSM}\,\omega_n^2 \max_{\mu \ge 0} \frac{P}{F_0}
+              \ \text{or}\ \max_{\mu \ge 0} \frac{F}{F_0}
+
+    (:func:`railnb.shock_spectrum.force_spectrum`, ``overall_max``; F₀ = α m_NSM ω_n²): what
+    :func:`force_per_sagitta` gives on the defect alone, and the ringing after it besides.
+
+    Parameters
+    ----------
+    speed, wavelength : array_like
+        V and λ. [m/s], [m]
+    h, m_nsm, m_track : array_like
+        As in :func:`resonance_speed`. [N/m], [kg], [kg]
+    force : {"contact", "track"}, optional
+        The wheel–rail contact force P (default) or the force into the track F. [-]
+    damping_ratio : array_like, optional
+        ζ in [0, 1); 0, the paper's, by default. [-]
+
+    Returns
+    -------
+    float or ndarray
+        Δ_max/α; multiply by 1e-3 for newtons per mm of sagitta. [N/m]
+
+    Examples
+    --------
+    The case study at 300 km/h over 1.5 m: the contact force's 47.7 kN per mm on the defect,
+    66.6 kN over the passage:
+
+    >>> c = CASE_STUDY
+    >>> track = (c.h_track, c.m_nsm, c.m_track)
+    >>> round(force_per_sagitta(300 / 3.6, 1.5, *track) * 1e-6, 1), round(passage_force_per_sagitta(300 / 3.6, 1.5, *track) * 1e-6, 1)
+    (47.7, 66.6)
+    """
+    if force not in FORCES:
+        raise ValueError(
+            f"force must be 'contact' (the wheel–rail contact force) or 'track' (the force into "
+            f"the track, h_TRACK·z); got {force!r}."
+        )
+    n, scale, r = _n_and_scale(speed, wavelength, h, m_nsm, m_track)
+    top = np.asarray(shock_spectrum.force_spectrum(n, damping_ratio, r, force).overall_max)
+    return as_output(scale * top)
+
+
+def force_ratio(speed, wavelength, sagitta, Q, h, m_nsm, m_track, force="contact", *, fast=False):
+    r"""The largest increment of a force on the defect relative to the static wheel load.
+
+    .. math:: \frac{P_{max}}{Q}\ \text{or}\ \frac{F_{max}}{Q}
+              = \frac{\alpha}{Q}\,\frac{F_{max}}{\alpha}\ (\text{:func:`force_per_sagitta`})
 
     Parameters
     ----------
@@ -480,13 +508,19 @@ def total_wheel_load(
     gauge=ILLUSTRATIVE_CURVE["gauge"],
     *,
     force="contact",
-    fast=False,
+    damping_ratio=0.0,
 ):
-    """The largest load on the defect: static + semi-static + dynamic increment of a force.
+    r"""The largest load of the passage: static + semi-static + the largest dynamic increment of a force.
 
-    .. math:: Q_{total} = Q + Q_I + \\Delta, \\qquad
-              Q_I = \\frac{2 I h_{CG}}{e^2} Q, \\qquad
-              \\Delta = P_{max}\\ (\\text{contact})\\ \\text{or}\\ F_{max}\\ (\\text{track})
+    .. math:: Q_{total} = Q + Q_I + \Delta, \qquad
+              Q_I = \frac{2 I h_{CG}}{e^2} Q, \qquad
+              \Delta = \alpha\, m_{NSM}\,\omega_n^2 \max_{\mu \ge 0} \frac{P}{F_0}\ (\text{contact})
+              \ \text{or}\ \max_{\mu \ge 0} \frac{F}{F_0}\ (\text{track})
+
+    with F₀ = α m_NSM ω_n² and the largest P/F₀ or F/F₀ over the whole passage — on the
+    defect and in the ringing after it (:func:`railnb.shock_spectrum.force_spectrum`,
+    ``overall_max``): the one definition of the largest dynamic load railnb uses, the one
+    :func:`railnb.assessment.assess` judges against a limit.
 
     Parameters
     ----------
@@ -506,8 +540,8 @@ def total_wheel_load(
     force : {"contact", "track"}, optional
         The wheel–rail contact force (default: the wheel load) or the force into the track
         (the load on rail seat and sleeper, :func:`sleeper_reaction`).
-    fast : bool, optional
-        As in :func:`force_per_sagitta`.
+    damping_ratio : array_like, optional
+        ζ in [0, 1) of the track under the wheel; 0, the paper's, by default. [-]
 
     Returns
     -------
@@ -517,26 +551,30 @@ def total_wheel_load(
 
     Notes
     -----
-    The parts are added as the paper adds them (linear superposition on the outer
-    wheel of a curve). The dynamic part is the peak on the defect, undamped; after the
-    defect the free vibration can ring higher (:func:`railnb.shock_spectrum.force_spectrum`).
+    The parts are added as the paper adds them (linear superposition), on the **outer**
+    wheel of a curve (+Q_I): the wheel that carries the larger load. The inner wheel
+    carries Q − Q_I and is the one that lifts off first (:func:`contact_loss_sagitta` with
+    ``semi_static_load=-Q_I``). The largest increment on the defect alone, the paper's,
+    is :func:`force_per_sagitta`; after a short or fast dip the ringing goes higher: at
+    300 km/h over a 1.5 m dip the contact force's 47.7 kN per mm on the defect is 28 %
+    below the passage's 66.6 kN.
 
     Examples
     --------
     The case study at 300 km/h over a 1 mm, 1.5 m defect in the illustrative curve: the
-    track carries 87.8 kN more, the wheel presses 47.7 kN harder on the rail:
+    track carries 95.0 kN more, the wheel presses 66.6 kN harder on the rail:
 
     >>> c = CASE_STUDY
     >>> args = (300 / 3.6, 1.5, 1e-3, c.Q, c.h_track, c.m_nsm, c.m_track)
     >>> t = total_wheel_load(*args, cant_deficiency=0.1, force="track")
     >>> [round(v / 1e3, 1) for v in t[:4]], t.force
-    ([112.5, 18.0, 87.8, 218.3], 'track')
+    ([112.5, 18.0, 95.0, 225.5], 'track')
     >>> round(total_wheel_load(*args, cant_deficiency=0.1).dynamic / 1e3, 1)
-    47.7
+    66.6
     """
     Q = check("Q", Q, "N", 0.0, low_open=True)
     alpha = check("sagitta", sagitta, "m", 0.0)
-    per = np.asarray(force_per_sagitta(speed, wavelength, h, m_nsm, m_track, force, fast=fast))
+    per = np.asarray(passage_force_per_sagitta(speed, wavelength, h, m_nsm, m_track, force, damping_ratio))
     semi = np.asarray(loads.semi_static_load(Q, cant_deficiency, h_cg, gauge))
     dyn = alpha * per
     static, semi, dyn = np.broadcast_arrays(Q, semi, dyn)
@@ -545,9 +583,9 @@ def total_wheel_load(
 
 
 def sleeper_reaction(track_load, reaction_ratio):
-    """The load on the sleeper under the wheel, R = Ā · (load into the track) (Eq. 2).
+    r"""The load on the sleeper under the wheel, R = Ā · (load into the track) (Eq. 2).
 
-    .. math:: R = \\bar{A}\\, (Q + Q_I + F_{max})
+    .. math:: R = \bar{A}\, (Q + Q_I + F_{max})
 
     Parameters
     ----------
@@ -581,10 +619,10 @@ def sleeper_reaction(track_load, reaction_ratio):
 
 
 def contact_loss_sagitta(speed, wavelength, Q, h, m_nsm, m_track, damping_ratio=0.0, semi_static_load=0.0):
-    """The sagitta at which the wheel lifts off the rail somewhere on the passage.
+    r"""The sagitta at which the wheel lifts off the rail somewhere on the passage.
 
-    .. math:: \\alpha_{lift} = \\frac{Q + Q_I}{m_{NSM}\\,\\omega_n^2\\,
-              \\left|\\min_{\\mu \\ge 0} P/F_0\\right|}
+    .. math:: \alpha_{lift} = \frac{Q + Q_I}{m_{NSM}\,\omega_n^2\,
+              \left|\min_{\mu \ge 0} P/F_0\right|}
 
     The contact force is P = F₀·(P/F₀) with F₀ = α m_NSM ω_n² (linear in α), and the wheel
     loses contact when the total, Q + Q_I + P, reaches 0: on the defect or in the ringing

@@ -28,22 +28,36 @@ def test_every_dip_planted_is_found_judged_and_ranked(screened):
     table = screened.defects
     assert list(table.columns[:len(DEFECT_COLUMNS)]) != [] and set(DEFECT_COLUMNS) <= set(table.columns)
     for chainage, wavelength, sagitta, rail in DIPS:
-        near = table[(table["chainage"] - chainage).abs() < 0.25 * wavelength]
-        assert len(near) == 1, (chainage, near)
+        on_rail = table["rail"].isin([rail, "both"]) if rail != "both" else table["rail"] == "both"
+        near = table[((table["chainage"] - chainage).abs() < 0.25 * wavelength) & on_rail]
+        assert len(near) == 1, (chainage, near)  # (the other rail may have a short dip of its own there)
         row = near.iloc[0]
         assert row["rail"] == rail
         assert row["wavelength"] == pytest.approx(wavelength, rel=0.25)
         assert row["sagitta"] == pytest.approx(sagitta, rel=0.3)
     assert table["utilisation"].is_monotonic_decreasing  # the hotspot list: worst first
-    # each row is the assessment of its fitted dip at the line speed
+    # each row is the assessment of its fitted dip at the line speed: computed by assess where ``exact``, read off
+    # the tables within 1 % elsewhere, and then sure to pass
     for index, row in table.iterrows():
-        a = screened.assessments[index]
+        a = screened.assessment(index)
         rails = "both" if row["rail"] == "both" else "one"
         again = assessment.assess(row["wavelength_used"], row["sagitta_used"], V, track_class=4, rails=rails)
-        assert a.utilisation == pytest.approx(again.utilisation, rel=1e-12) == pytest.approx(row["utilisation"])
-        assert row["acceptable"] == a.acceptable == (row["utilisation"] <= 1 and a.acceptable)
-        assert row["governed_by"] == a.governing.name
-        assert row["contact_force"] == pytest.approx(a.criterion(assessment.WHEEL_FORCE).value)
+        assert a.utilisation == pytest.approx(again.utilisation, rel=1e-12)
+        tolerance = 1e-9 if row["exact"] else 0.01
+        assert row["utilisation"] == pytest.approx(a.utilisation, rel=tolerance)
+        assert row["contact_force"] == pytest.approx(a.criterion(assessment.WHEEL_FORCE).value, rel=tolerance)
+        assert row["allowable_sagitta"] == pytest.approx(a.governing.allowable_sagitta, rel=tolerance)
+        assert row["acceptable"] == a.acceptable
+        if row["exact"]:
+            assert row["governed_by"] == a.governing.name
+        else:
+            assert a.acceptable and a.utilisation < 1 - 0.01
+            searched = assessment.allowable_speed(row["wavelength_used"], row["sagitta_used"], track_class=4,
+                                                  rails=rails, speed_range=(5 / 3.6, V))
+            assert row["allowable_speed"] == pytest.approx(searched.speed) == pytest.approx(V)
+            close = sorted(c.allowable_sagitta for c in a.criteria if np.isfinite(c.allowable_sagitta))
+            if close[1] > 1.02 * close[0]:  # one criterion clearly governs
+                assert row["governed_by"] == a.governing.name
         assert row["allowable_speed"] <= V * (1 + 1e-12)
 
 
@@ -80,7 +94,8 @@ def test_a_wavelength_the_system_cannot_resolve_is_judged_at_its_worst():
     candidates = np.asarray(row["consistent"])
     # the one used is the worst of the consistent ones
     worst = max(assessment.assess(lam, alpha, slow, rails="one").utilisation for lam, alpha in candidates.T)
-    assert row["utilisation"] == pytest.approx(worst, rel=1e-9)
+    assert row["utilisation"] == pytest.approx(worst, rel=1e-9 if row["exact"] else 0.01)
+    assert s.assessment(s.defects.index[0]).utilisation == pytest.approx(worst, rel=1e-9)
 
 
 def test_chunks_give_the_same_defects_as_one_piece(line, screened):
@@ -142,7 +157,7 @@ def test_many_files_on_a_dask_cluster_give_the_same_table(tmp_path):
     paths = [_write(r, tmp_path / f"l{i}.csv") for i, r in enumerate(recs)]
     read = {"chainage": ("km", None), "left": "left", "right": "right"}
     serial, _ = screen_files(paths, V, read=read, max_workers=1)
-    with distributed.LocalCluster(n_workers=2, threads_per_worker=1, processes=True, dashboard_address=None) as cluster, \
+    with distributed.LocalCluster(n_workers=2, threads_per_worker=1, processes=True, dashboard_address=":0") as cluster, \
             distributed.Client(cluster) as client:
         on_dask, _ = screen_files(paths, V, read=read, client=client)
     pd.testing.assert_frame_equal(serial.drop(columns=["consistent"]), on_dask.drop(columns=["consistent"]))
@@ -160,3 +175,60 @@ def test_bad_input_names_what_it_got():
         screen(rec, V, track_class=12)
     with pytest.raises(ValueError, match=r"report_from \[-\] must be .*\(0, 1\]; got 1.5"):
         default_threshold("raw", V, report_from=1.5)
+
+
+def test_a_failing_dip_and_one_near_its_limit_are_judged_by_assess():
+    """The tables decide only what they cannot turn: a fail (its speed restriction is a decision), and a dip
+    within the band of its limit, get assess's verdict and allowable speed."""
+    from railnb import ranking
+
+    lam, speed = 12.0, 160 / 3.6
+    allowed = assessment.assess(lam, 0.01, speed, track_class=6).governing.allowable_sagitta
+    rec = synthetic(2000.0, spectrum=None, dips=[(500.0, lam, 1.6 * allowed, "both"), (1000.0, lam, allowed, "both"),
+                                                  (1500.0, lam, 0.5 * allowed, "both")])
+    table = screen(rec, speed, track_class=6).defects.set_index("chainage").sort_index()
+    assert list(table["exact"]) == [True, True, False]
+    assert not table["acceptable"].iloc[0] and table["allowable_speed"].iloc[0] < speed
+    assert abs(table["utilisation"].iloc[1] - 1.0) <= ranking.BAND
+
+
+def test_the_same_defects_judge_again_at_another_speed(screened):
+    again = screened.at(V)
+    pd.testing.assert_frame_equal(again.defects.drop(columns=["consistent"]),
+                                  screened.defects.drop(columns=["consistent"]))
+    faster = screened.at(250 * KMH)
+    assert faster.speed == pytest.approx(250 * KMH) and len(faster.defects) == len(screened.defects)
+    assert set(faster.defects.index) == set(screened.defects.index)  # no search, no fit: the same rows
+    # the class's speed (80 mph for class 4 passengers) fails at 250 km/h: every dip is unacceptable there
+    assert not faster.defects["acceptable"].any()
+    assert any("screen again at this speed" in n for n in faster.notes)
+    assert any(n.endswith("250 km/h.") for n in faster.notes) and not any(n.endswith(f"{V / KMH:.0f} km/h.")
+                                                                          for n in faster.notes)
+    assert screened.csv_text().splitlines()[1].startswith("m,,m,m")
+
+
+def test_dips_shorter_than_the_band_are_searched_in_a_short_chord():
+    """D1 barely shows a dip under 3 m: the short-wave search finds it, and a long dip's flanks in the short chord
+    are not taken for dips of their own."""
+    dips = [(300.0, 2.2, 0.004, "right"), (700.0, 12.0, 0.02, "both")]
+    rec = synthetic(1000.0, 0.5, spectrum=None, dips=dips)
+    s = screen(rec, 160 * KMH, track_class=6)
+    table = s.defects.sort_values("chainage")
+    assert table["chainage"].round(0).tolist() == [300.0, 700.0]
+    short = table.iloc[0]
+    assert short["rail"] == "right" and short["wavelength"] == pytest.approx(2.2, rel=0.02)
+    assert "short-wave search" in short["note"] and s.short_threshold is not None
+    assert limits.d1_mean_to_peak(2.2, 0.004) < s.threshold  # D1 alone would have missed it
+    d1_only = screen(rec, 160 * KMH, track_class=6, short_waves=False)
+    assert d1_only.defects["chainage"].round(0).tolist() == [700.0] and d1_only.short_threshold is None
+    # the background's short waves set a floor under the short search's threshold, and the notes say what may hide
+    noisy = screen(synthetic(2000.0, 0.25, seed=3), 120 * KMH)
+    assert "may hide there" in noisy.short_threshold_text and noisy.short_threshold > 1e-3
+
+
+def test_where_the_paper_model_does_not_hold_a_verdict_is_provisional_unless_asked():
+    rec = synthetic(600.0, 0.25, spectrum=None, dips=[(300.0, 1.5, 0.0015, "both")])
+    s = screen(rec, 160 * KMH)
+    row = s.defects.iloc[0]
+    assert row["model"] == "beam (provisional)" and not row["exact"] and "provisional" in row["note"]
+    assert any("beam_verdicts=True" in n for n in s.notes)

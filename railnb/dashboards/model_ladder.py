@@ -11,11 +11,12 @@ sliders, and the speed and dip of the defect sliders:
    that the share Ā·(Q + F) on the sleeper under the wheel (Eq. 2). Closed form: redrawn on
    every slider move.
 2. **a constant load moving on an infinite rail on a Winkler foundation**
-   (:mod:`railnb.winkler`; k = ρ_total/ℓ, the rail's own mass, the same damping per metre
-   of rail as the paper's model has under the wheel, c = Γ·Ā/ℓ): the rail's deflection
-   under the load and its largest deflection, over the static one, against V/c_cr — c_cr
-   the **track critical speed** of the beam on its foundation, not the defect resonance
-   speed. Closed form: live.
+   (:mod:`railnb.winkler`; k = ρ_total/ℓ, the rail with its sleepers' mass spread along it,
+   m₀ = m_r + m_s/ℓ, the same damping per metre of rail as the paper's model has under the
+   wheel, c = Γ·Ā/ℓ): the rail's deflection under the load and its largest deflection, over
+   the static one, against V/c_cr — c_cr the **track critical speed** of the beam on its
+   foundation (:attr:`railnb.interaction.DiscreteTrack.critical_speed`), not the defect
+   resonance speed. Closed form: live.
 3. **the wheel on a rail on discrete sleepers with Hertz contact** (:mod:`railnb.interaction`,
    the track of :meth:`~railnb.interaction.DiscreteTrack.from_case`): its contact force,
    exactly 0 while the wheel is in the air, and the force on the rail seat of the sleeper
@@ -31,7 +32,9 @@ seconds (a timer on the kernel's event loop, re-armed by every move). Then the b
 model's two runs — over the dip, and on a perfect rail, the reference its increment is
 measured from — go to two worker processes (:data:`WORKERS`, started on first use, at a
 lower priority than the kernel: :data:`._ladder_runs.NICENESS`), so that the kernel keeps
-redrawing the paper's curve while they run. Meanwhile
+redrawing the paper's curve while they run. That machinery is the dashboards' shared one,
+:class:`._background.Background` and its pool (the runs themselves:
+:func:`._ladder_runs.compute`, both at once: ``fan_out``). Meanwhile
 :attr:`ModelLadderDashboard.beam_status` says so and the beam curves are drawn faint;
 a result for settings that have moved on is dropped, and the settings shown when the
 sliders next rest are computed. Without a running event loop (a script, the tests)
@@ -40,26 +43,22 @@ process; notebook cells call it too, to read the beam model at the settings they
 
 The map
 -------
-:func:`increment_map` computes the ratio of the paper's peak contact-force increment to
-the beam model's over speed × wavelength (:func:`railnb.model_comparison.increment_map`,
-in parallel); ``scripts/increment_map.py`` writes it to ``railnb/data/increment_map.csv``
-(:func:`railnb.model_comparison.write_increment_map`, a CSV with a row of units, shipped as
-package data: :data:`railnb.model_comparison.MAP_FILE`), which notebook 09 reads
-(:func:`railnb.model_comparison.read_increment_map`), draws (:func:`plot_increment_map`, the
-±10 % region outlined) and puts into words (:func:`railnb.model_comparison.trusted_wavelengths`);
-the verdict reads its border (:func:`railnb.model_comparison.paper_model_border`).
+The map of the ratio of the paper's peak contact-force increment to the beam model's over
+wavelength × speed is data, in the core: :func:`railnb.model_comparison.compute_increment_map`
+computes it (in parallel), ``scripts/increment_map.py`` writes it to
+``railnb/data/increment_map.csv`` (:func:`railnb.model_comparison.write_increment_map`, a CSV
+with a row of units, shipped as package data: :data:`railnb.model_comparison.MAP_FILE`), which
+notebook 09 reads (:func:`railnb.model_comparison.read_increment_map`), draws here
+(:func:`plot_increment_map`, the ±10 % region outlined) and puts into words
+(:func:`railnb.model_comparison.trusted_wavelengths`); the verdict reads its border
+(:func:`railnb.model_comparison.paper_model_border`).
 """
 
 from __future__ import annotations
 
-import asyncio
 import dataclasses
 import math
-import multiprocessing
 import time
-from concurrent.futures import ProcessPoolExecutor
-from concurrent.futures.process import BrokenProcessPool
-from dataclasses import dataclass
 from functools import cached_property
 
 import ipywidgets as widgets
@@ -67,9 +66,9 @@ import numpy as np
 from matplotlib.collections import PolyCollection
 
 from .. import design, interaction, model_comparison, track, units, winkler
-from ..model_comparison import IncrementMap, read_increment_map, trusted_wavelengths, write_increment_map
 from ..presets import CASE_STUDY, LAYER_NAMES
-from . import _ladder_runs
+from . import _background, _ladder_runs
+from ._background import Background
 from ._base import Dashboard, Memo, slider
 from ._controls import defect_sliders, fmt, layer_sliders, mass_sliders, wheel_load_slider
 
@@ -82,23 +81,18 @@ __all__ = [
     "WINKLER_FAMILY",
     "SHOWN_BEFORE",
     "AFTER",
-    "MAP_SPEEDS_KMH",
-    "MAP_WAVELENGTHS",
-    "MAP_SAGITTA",
-    "MAP_FILE",
-    "IncrementMap",
-    "map_track_and_wheel",
-    "increment_map",
-    "write_increment_map",
-    "read_increment_map",
-    "trusted_wavelengths",
     "plot_increment_map",
+    "plot_contact_loss",
+    "plot_dipped_joint",
+    "plot_sleeper_ripple",
 ]
 
-#: Seconds without a slider move after which the sliders count as released. [s]
-RELEASE_DELAY = 0.4
-#: Worker processes for the beam model's two runs (the dip, the perfect rail). [-]
-WORKERS = 2
+#: Seconds without a slider move after which the sliders count as released: the dashboards'
+#: :data:`._background.RELEASE_DELAY`. [s]
+RELEASE_DELAY = _background.RELEASE_DELAY
+#: Worker processes for the beam model's two runs (the dip, the perfect rail): the dashboards'
+#: shared pool, :data:`._background.WORKERS`. [-]
+WORKERS = _background.WORKERS
 #: V/c_cr on the Winkler panel's axis. [-]
 WINKLER_SPEED_RATIO = np.linspace(0.0, 1.5, 301)
 #: Damping ratios of the fixed family of the Winkler panel (Frýba's figure). [-]
@@ -108,114 +102,16 @@ SHOWN_BEFORE, AFTER = 1.0, 3.0
 #: Points of the paper's curves before, on and after the dip. [-]
 _POINTS = (60, 600, 240)
 
-#: The map's speeds. [km/h]
-MAP_SPEEDS_KMH = np.arange(50.0, 401.0, 25.0)
-#: The map's wavelengths, log-spaced: the paper's model parts from the beam model at short
-#: dips. [m]
-MAP_WAVELENGTHS = np.round(np.geomspace(1.0, 40.0, 14), 3)
-#: The map's sagitta: 1 mm, the default of the sliders. [m]
-MAP_SAGITTA = 1e-3
-#: Where railnb keeps the map (package data): :data:`railnb.model_comparison.MAP_FILE`.
-MAP_FILE = model_comparison.MAP_FILE
-
 _FLIGHT = "#f4c2c2"
 
 
-@dataclass(frozen=True)
-class BeamResult:
-    """The beam model at one setting: the run over the dip, the same run on a perfect rail
-    (the reference), the wall time [s] it took, or the reason it was refused."""
-
-    job: _ladder_runs.BeamJob
-    dip: interaction.RunResult | None
-    flat: interaction.RunResult | None
-    seconds: float
-    error: str = ""
-
-
-# ------------------------------------------------------------------------------------------
-# Where the beam model runs
-# ------------------------------------------------------------------------------------------
-
-_POOL = None
-
-
-def _pool():
-    """The worker processes, started on first use and kept for the kernel's life (spawned: a
-    fork of a kernel with threads is unsafe)."""
-    global _POOL
-    if _POOL is None:
-        _POOL = ProcessPoolExecutor(max_workers=WORKERS, mp_context=multiprocessing.get_context("spawn"),
-                                    initializer=_ladder_runs.worker_init)
-    return _POOL
+#: The beam model at one setting (:func:`._ladder_runs.compute`).
+BeamResult = _ladder_runs.BeamResult
 
 
 def _faint(text):
     """A read-out value of the beam model's last result, shown while it is out of date."""
     return f"<span class='railnb-last-result' style='opacity:0.45' title='the last result'>{text}</span>"
-
-
-def _running_loop():
-    try:
-        return asyncio.get_running_loop()
-    except RuntimeError:
-        return None
-
-
-def _compute_here(job):
-    """Both runs in this process."""
-    start = time.perf_counter()
-    try:
-        dip, _ = _ladder_runs.run_part(job, "dip")
-        flat, _ = _ladder_runs.run_part(job, "flat", dip.time_step)
-    except ValueError as exc:  # the model refuses settings it cannot resolve, and says why
-        return BeamResult(job, None, None, time.perf_counter() - start, str(exc))
-    return BeamResult(job, dip, flat, time.perf_counter() - start)
-
-
-def _compute_in_pool(job):
-    """Both runs at once in the worker processes, waiting for them here (this process
-    blocks; the dashboard's own path after a release does not: :func:`_compute_in_workers`)."""
-    global _POOL
-    start = time.perf_counter()
-    try:
-        try:
-            pool = _pool()
-            futures = [pool.submit(_ladder_runs.run_part, job, part) for part in ("dip", "flat")]
-            (dip, _), (flat, _) = (f.result() for f in futures)
-        except (BrokenProcessPool, OSError):  # no worker processes here: compute in this one
-            _POOL = None
-            return _compute_here(job)
-        if flat.time_step != dip.time_step:
-            flat, _ = pool.submit(_ladder_runs.run_part, job, "flat", dip.time_step).result()
-    except ValueError as exc:
-        return BeamResult(job, None, None, time.perf_counter() - start, str(exc))
-    except Exception as exc:
-        return BeamResult(job, None, None, time.perf_counter() - start, f"{type(exc).__name__}: {exc}")
-    return BeamResult(job, dip, flat, time.perf_counter() - start)
-
-
-async def _compute_in_workers(job):
-    """Both runs at once in the worker processes (in a thread of this process if the
-    processes cannot be started)."""
-    global _POOL
-    loop = asyncio.get_running_loop()
-    start = time.perf_counter()
-    try:
-        try:
-            pool = _pool()
-            parts = [loop.run_in_executor(pool, _ladder_runs.run_part, job, part) for part in ("dip", "flat")]
-            (dip, _), (flat, _) = await asyncio.gather(*parts)
-        except (BrokenProcessPool, OSError):  # no worker processes here: a thread will do
-            _POOL = None
-            return await loop.run_in_executor(None, _compute_here, job)
-        if flat.time_step != dip.time_step:  # the dip's shortest feature asked for a finer step
-            flat, _ = await loop.run_in_executor(pool, _ladder_runs.run_part, job, "flat", dip.time_step)
-    except ValueError as exc:  # the model refuses settings it cannot resolve, and says why
-        return BeamResult(job, None, None, time.perf_counter() - start, str(exc))
-    except Exception as exc:  # shown, never swallowed: the status line says what failed
-        return BeamResult(job, None, None, time.perf_counter() - start, f"{type(exc).__name__}: {exc}")
-    return BeamResult(job, dip, flat, time.perf_counter() - start)
 
 
 def _flights(run):
@@ -264,7 +160,6 @@ class ModelLadderDashboard(Dashboard):
     def __init__(self, case=CASE_STUDY, *, release_delay=RELEASE_DELAY, background=True):
         self.case = case
         self.release_delay = float(release_delay)
-        self.background = bool(background)
         masses = mass_sliders(case)
         rail = interaction.DiscreteTrack.from_case(case).rail_mass
         self.controls = {
@@ -283,15 +178,19 @@ class ModelLadderDashboard(Dashboard):
         self.beam_status.add_class("railnb-beam-status")
         #: Wall time of every beam recompute shown. [s]
         self.beam_timings: list[float] = []
-        self._timer = None
-        self._task = None
+        #: When the beam model is computed, and where: the dashboards' shared machinery, both runs
+        #: at once in its worker processes (``fan_out``).
+        self.background = Background(_ladder_runs.compute, self._accept_beam, self._show_status,
+                                     delay=self.release_delay, background=background, fan_out=True)
         # the last track, job and Winkler curves, by what they depend on
         self._tracks, self._jobs, self._winkler = Memo(size=1), Memo(size=1), Memo(size=1)
         self._beam_drawn = None  # (the result drawn, whether it was current)
         self.beam = self.comparison = None
-        self._set_beam(_compute_here(self.job()))
+        job = self.job()
+        self._set_beam(_ladder_runs.compute(job))  # before the figure: its first draw shows it
+        self.background.key = job
         super().__init__()
-        self._show_status()
+        self.background.moved(job, (job,))  # current: the status line says so
 
     # -- the case -------------------------------------------------------------------------
     def track(self):
@@ -332,13 +231,12 @@ class ModelLadderDashboard(Dashboard):
         P = model_comparison.one_dof_contact_force(one, V, lam, alpha, s)
         F = model_comparison.one_dof_track_force(one, V, lam, alpha, s)
         reaction = float(track.static_reaction_ratio(t.E, t.J, t.rho_total, t.spacing))  # Ā, Eq. (2)
-        M = one.m_nsm + one.m_track
-        gamma = 2 * one.damping_ratio * math.sqrt(one.h_track * M)  # Γ of the paper's model
         k = t.rho_total / t.spacing  # Winkler modulus per metre of rail
-        c = gamma * reaction / t.spacing  # the same damping per metre of rail: c_eq = Γ·Ā per seat
-        c_cr = float(winkler.critical_speed(t.E, t.J, t.rail_mass, k))
-        zeta_w = c / (2 * math.sqrt(k * t.rail_mass))
-        rail = (t.E, t.J, t.rail_mass, k, c)
+        c = one.damping * reaction / t.spacing  # the same damping per metre of rail: c_eq = Γ·Ā per seat
+        m = t.smeared_mass  # the rail and its sleepers per metre, m₀: the track critical speed's mass
+        c_cr = t.critical_speed
+        zeta_w = c / (2 * math.sqrt(k * m))
+        rail = (t.E, t.J, m, k, c)
         w_static = winkler.deflection(0.0, 0.0, 1.0, *rail)
         under, peak = self._winkler(zeta_w, lambda: (  # the curves over V/c_cr depend on ζ_W alone
             winkler.deflection(0.0, WINKLER_SPEED_RATIO * c_cr, 1.0, *rail) / w_static,
@@ -401,12 +299,8 @@ class ModelLadderDashboard(Dashboard):
         the worker processes that a release uses (started on first use), this process waiting
         for them. Cancels a pending scheduled recompute; does nothing if :attr:`beam` is current.
         """
-        self._cancel_timer()
-        if self.beam_is_current():
-            self._show_status()
-        else:
-            self._show_status("computing")
-            self._accept((_compute_in_pool if workers else _compute_here)(self.job()))
+        job = self.job()
+        self.background.compute_now(job, (job,), workers=workers)
         return self.beam
 
     async def settled(self, timeout=120.0):
@@ -416,79 +310,35 @@ class ModelLadderDashboard(Dashboard):
         :meth:`compute_beam` instead: with JupyterLab 4.6 and ipykernel 7.4 a cell's top-level
         ``await`` was seen to stop the widgets' messages reaching the kernel afterwards.
         """
-        deadline = time.monotonic() + timeout
-        while not (self.beam_is_current() and self._timer is None and self._task is None):
-            if time.monotonic() > deadline:
-                raise TimeoutError("the beam model did not settle")
-            await asyncio.sleep(0.05)
+        await self.background.settled(timeout)
         return self.beam
 
-    def _on_change(self, _change):
-        start = time.perf_counter()
-        before = self._limits()
-        self.update()
-        self._redraw_changed(before)
-        self.timings.append(time.perf_counter() - start)
-        self._beam_changed()
-
-    def _redraw_changed(self, before):
-        """Blit, or redraw the axes whose limits changed."""
-        changed = {ax: old for ax, old, new in zip(self.fig.axes, before, self._limits()) if old != new}
-        self.redraw(full=bool(changed), axes=changed)
-
-    def _beam_changed(self):
-        if self.beam_is_current():
-            self._cancel_timer()
-            self._show_status()
-            return
-        loop = _running_loop() if self.background else None
-        if loop is None:
-            self._show_status("stale")
-            return
-        self._cancel_timer()
-        self._timer = loop.call_later(self.release_delay, self._released)
-        if self._task is None:
-            self._show_status("waiting")
-
-    def _cancel_timer(self):
-        if self._timer is not None:
-            self._timer.cancel()
-            self._timer = None
-
-    def _released(self):
-        """The sliders have rested for :attr:`release_delay` s: compute the settings shown."""
-        self._timer = None
-        if self.beam_is_current():
-            self._show_status()
-        elif self._task is None:  # else the running job, when done, starts the next one
-            self._task = asyncio.ensure_future(self._compute_async(self.job()))
-
-    async def _compute_async(self, job):
-        self._show_status("computing")
-        try:
-            result = await _compute_in_workers(job)
-        finally:
-            self._task = None
-        if job == self.job():
-            self._accept(result)
-        elif self._timer is None:  # the settings moved on and have come to rest meanwhile
-            self._released()
+    def after_update(self):
+        """After each move (under the lock): the beam model is current, or scheduled for the
+        release."""
+        job = self.job()
+        self.background.moved(job, (job,))
 
     def _set_beam(self, result):
         self.beam = result
         self.comparison = self.beam_comparison(result)
         self.beam_timings.append(result.seconds)
 
-    def _accept(self, result):
-        """Show ``result``: the beam curves, the read-out, the limits; redraw what changed."""
-        self._set_beam(result)
-        before = self._limits()
-        self.update()
-        self._redraw_changed(before)
-        self._show_status()
+    def _accept_beam(self, job, result, seconds):
+        """Show the beam model's ``result`` for ``job`` (the background's accept, under the lock: it
+        draws): the beam curves, the read-out, the limits; redraw what changed."""
+        if not isinstance(result, BeamResult):  # the work itself failed: shown, never swallowed
+            result = BeamResult(job, None, None, seconds, f"{type(result).__name__}: {result}")
+        with self.lock:
+            self._set_beam(result)
+            before = self._limits()
+            self.update()
+            self._redraw_changed(before)
 
     def _show_status(self, what=None):
-        if what is None:
+        """The status line: ``what`` is the background's state; "current" (or None) is told apart
+        from "refused" and "stale" by the result shown."""
+        if what in (None, "current"):
             if self.beam is not None and self.beam.error and self.beam_is_current():
                 what = "refused"
             else:
@@ -713,51 +563,8 @@ class ModelLadderDashboard(Dashboard):
 
 
 # ------------------------------------------------------------------------------------------
-# The map over speed × wavelength
+# The map over wavelength × speed, drawn (the data: railnb.model_comparison)
 # ------------------------------------------------------------------------------------------
-
-
-def map_track_and_wheel(case=CASE_STUDY):
-    """The track and wheel the shipped map is for: ``case``'s, as :meth:`DiscreteTrack.from_case`
-    maps its layers, and its m_NSM and Q (no primary suspension).
-
-    Examples
-    --------
-    >>> t, w = map_track_and_wheel()
-    >>> round(t.rho_total / 1e6, 2), w.mass, w.load
-    (30.34, 1000.0, 112500.0)
-    """
-    return interaction.DiscreteTrack.from_case(case), interaction.Wheel(case.m_nsm, case.Q)
-
-
-def increment_map(speeds_kmh=MAP_SPEEDS_KMH, wavelengths=MAP_WAVELENGTHS, sagitta=MAP_SAGITTA, *,
-                  case=CASE_STUDY, progress=None, max_workers=None, client=None):
-    """:func:`railnb.model_comparison.increment_map` on ``case``'s track and wheel, as a map.
-
-    Parameters
-    ----------
-    speeds_kmh : array_like
-        [km/h]
-    wavelengths : array_like
-        [m]
-    sagitta : float
-        [m]
-    case : railnb.presets.CaseStudy, optional
-    progress : callable, optional
-        (done, total) after each cell.
-    max_workers, client
-        As :func:`railnb.model_comparison.increment_map`.
-
-    Returns
-    -------
-    IncrementMap
-    """
-    t, w = map_track_and_wheel(case)
-    V = np.asarray(speeds_kmh, dtype=float)
-    lam = np.asarray(wavelengths, dtype=float)
-    ratio = model_comparison.increment_map(t, w, units.kmh_to_ms(V), lam, sagitta, progress=progress,
-                                           max_workers=max_workers, client=client, after=AFTER)
-    return IncrementMap(V, lam, ratio.T, float(sagitta), w.mass, w.load)
 
 
 def plot_increment_map(data, ax=None, *, tolerance=0.1, h_track=None, m_nsm=None, m_track=None, marker=None):
@@ -794,3 +601,102 @@ def plot_increment_map(data, ax=None, *, tolerance=0.1, h_track=None, m_nsm=None
     if h_track is not None or marker is not None:
         ax.legend(loc="upper right", fontsize="x-small")
     return ax
+
+
+# ------------------------------------------------------------------------------------------
+# Still figures of notebook 09: what the paper's model cannot show
+# ------------------------------------------------------------------------------------------
+
+
+def _axes(ax, figsize):
+    if ax is None:
+        from matplotlib.figure import Figure
+
+        ax = Figure(figsize=figsize).subplots()  # a still picture: no live canvas
+    return ax
+
+
+def plot_contact_loss(run, paper_contact, ax=None, *, xlim=(-0.5, 3.0)):
+    """The beam model's contact force where its wheel flies, beside the paper's Q + P.
+
+    Parameters
+    ----------
+    run : railnb.interaction.RunResult
+        The beam model over the dip (its flights shaded).
+    paper_contact : array_like
+        The paper's model's total contact force Q + P at ``run.s``. [N]
+    ax : matplotlib.axes.Axes, optional
+        Where to draw; by default a new figure's.
+    xlim : (float, float), optional
+        The wheel positions shown. [m]
+
+    Returns the Matplotlib axes.
+    """
+    ax = _axes(ax, (7.6, 3.1))
+    ax.axhline(0.0, color="0.6", lw=0.8)
+    ax.fill_between(run.s, 0, 1, where=run.lost_contact, color=_FLIGHT, transform=ax.get_xaxis_transform(),
+                    label="beam: wheel in the air")
+    ax.plot(run.s, run.contact_force / 1e3, color="C3", label="beam model: contact force")
+    ax.plot(run.s, np.asarray(paper_contact) / 1e3, color="C0", label="paper's model: Q + P")
+    ax.set_xlim(*xlim)
+    ax.set_xlabel("wheel position x from the dip's start [m]")
+    ax.set_ylabel("contact force [kN]")
+    ax.legend(fontsize="x-small", loc="upper right")
+    return ax
+
+
+def plot_dipped_joint(joint, ax=None, *, xlim=(-5.0, 40.0)):
+    """Both models after a dipped joint's kink (:func:`railnb.model_comparison.dipped_joint_forces`).
+
+    The beam model's contact-force increment with its P1 marked and the window where P2 is
+    sought; the paper's model's contact force and force into the track; Jenkins' P2 − Q, a
+    force into the track, beside the latter.
+
+    Returns the Matplotlib axes.
+    """
+    ax = _axes(ax, (7.6, 3.3))
+    ms = 1e3
+    p = joint.beam_peaks
+    ax.axvspan(ms * joint.natural_period / 8, ms * joint.natural_period / 2, color="0.93", zorder=0,
+               label="where P2 is sought: T_n/8 to T_n/2")
+    ax.plot(ms * joint.time, joint.beam / 1e3, color="C3", label="beam model: contact force − its run on a perfect rail")
+    ax.plot(ms * p.p1_time, p.p1 / 1e3, "v", color="k", label="P1 − Q: the beam model's first peak")
+    after = joint.paper_time > 0  # the paper's contact force takes the kink as an impulse: not drawn
+    ax.plot(ms * joint.paper_time[after], joint.paper_contact[after] / 1e3, color="C0",
+            label="paper's model: contact force P")
+    ax.plot(ms * joint.paper_time, joint.paper_track / 1e3, "--", color="C0",
+            label="paper's model: force into the track F")
+    ax.axhline(joint.jenkins_p2 / 1e3, color="C2", ls=":", lw=1.6, label="Jenkins: P2 − Q (into the track)")
+    ax.set_xlim(*xlim)
+    ax.set_xlabel("time since the wheel passed the kink [ms]")
+    ax.set_ylabel("force increment [kN]")
+    ax.legend(fontsize="x-small", loc="upper right")
+    return ax
+
+
+def plot_sleeper_ripple(ripples, load, ax=None):
+    """The beam model's contact force on a perfect rail at several speeds, beside the paper's Q.
+
+    Parameters
+    ----------
+    ripples : dict
+        {speed [km/h]: :class:`railnb.model_comparison.SleeperRipple`}.
+    load : float
+        Q, the paper's model's contact force on a perfect rail. [N]
+    ax : matplotlib.axes.Axes, optional
+
+    Returns the Matplotlib axes.
+    """
+    ax = _axes(ax, (7.6, 2.9))
+    ripple = None
+    for (kmh, ripple), colour in zip(ripples.items(), ("C1", "C3", "C4", "C5")):
+        ax.plot(ripple.s, ripple.contact_force / 1e3, color=colour, label=f"beam model, {kmh:.0f} km/h")
+    if ripple is not None:
+        ax.plot(ripple.s, np.full(ripple.s.shape, load / 1e3), color="C0", lw=2, label="paper's model: Q")
+        for x in ripple.sleepers:
+            ax.axvline(x, color="0.85", lw=0.8, zorder=0)
+    ax.set_xlabel("wheel position x [m] (grey: sleepers)")
+    ax.set_ylabel("contact force [kN]")
+    ax.legend(fontsize="x-small", loc="lower right")
+    return ax
+

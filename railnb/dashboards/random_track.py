@@ -127,31 +127,16 @@ class RandomTrackDashboard(Dashboard):
         self._band_spectrum = DEFAULT_SPECTRUM
         super().__init__()
 
-    # -- several controls at once: one update, not one per control -------------------------------
-    _holding = False
-
+    # -- several controls at once: the spectrum first ----------------------------------------------
     def set(self, **values):
-        """Set controls by name (as :meth:`Dashboard.set`), then update and redraw once.
-
-        A new spectrum is set first, so that the band sliders take its range before any band
-        value given with it. Controls set to the values they have change nothing: no redraw,
-        as a slider set to its own value sends no event."""
-        before = self.values()
-        self._holding = True
-        try:
+        """Set controls by name (as :meth:`Dashboard.set`: one update and redraw), a new spectrum
+        first, so that the band sliders take its range before any band value given with it."""
+        with self.batch():
             if "spectrum" in values:
                 super().set(spectrum=values.pop("spectrum"))
                 self._sync_band()
             super().set(**values)
-        finally:
-            self._holding = False
-        if self.values() != before:
-            self._on_change(None)
         return self
-
-    def _on_change(self, change):
-        if not self._holding:
-            super()._on_change(change)
 
     def _sync_band(self):
         """After a change of spectrum: the band sliders take its valid band as their range and
@@ -194,11 +179,11 @@ class RandomTrackDashboard(Dashboard):
             "sagitta": units.mm_to_m(v["sagitta"]),
             "wavelength": float(v["wavelength"]),
             "track": ts,
-            "h": ts.h,
+            "h": ts.h_track,
             "m_nsm": ts.m_nsm,
             "m_track": ts.m_track,
             "damping_ratio": zeta,
-            "gamma": 2.0 * zeta * np.sqrt(ts.h * M),
+            "gamma": 2.0 * zeta * np.sqrt(ts.h_track * M),
             "q": methods.EISENMANN_QUALITY[v["quality"]],
             "coverage": int(v["coverage"]),
             "Q": units.kn_to_n(v["Q"]),
@@ -499,7 +484,7 @@ class RandomTrackDashboard(Dashboard):
             ("Jenkins P2 − P0 (into the track)", kn(here["p2"])),
             ("n = T₁/T_n of the dip", f"{n:.3f}"),
             ("resonance wavelength V·T_n", fmt(resonance, "m")),
-            ("h_TRACK, m_TRACK, T_n", f"{fmt(units.n_per_m_to_kn_per_mm(ts.h), 'kN/mm')}, "
+            ("h_TRACK, m_TRACK, T_n", f"{fmt(units.n_per_m_to_kn_per_mm(ts.h_track), 'kN/mm')}, "
                                       f"{fmt(units.kg_to_tonne(ts.m_track), 't')}, "
                                       f"{fmt(ts.natural_period * 1e3, 'ms')}"),
             ("Γ = 2ζ√(h_TRACK M)", fmt(s["gamma"] / 1e3, "kN·s/m")),

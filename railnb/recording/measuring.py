@@ -122,7 +122,7 @@ from .._validation import as_output, check
 from .records import Measurement, Recording, measurement
 
 __all__ = ["CONSISTENT", "FLOOR", "RESOLVED", "FOOTPRINT", "GRID_RATIO", "measure", "searched_signal", "searched_measurement",
-           "measured_dip", "wavelength_bounds", "Fit", "fit_dip", "find_defects", "DEFECT_UNITS"]
+           "measured_dip", "wavelength_bounds", "Fit", "fit_dip", "find_defects", "DEFECT_UNITS", "DipView", "dip_view"]
 
 #: A wavelength is consistent with the data while its fit's rms misfit is within this factor of the best. [-]
 CONSISTENT = 2.0
@@ -257,14 +257,29 @@ def measure(values, step, measured, segments=None):
     return out
 
 
-def searched_signal(rec: Recording) -> dict:
+def _searched_of(rec, searched):
+    """The Measurement searched in ``rec``: the default (:func:`searched_measurement`), or ``searched``
+    — an operator on a raw recording's level (a short chord for the short waves D1 hides)."""
+    if searched is None:
+        return searched_measurement(rec.measured)
+    s = measurement(searched)
+    if rec.measured.kind != "raw" and s != rec.measured:
+        raise ValueError(f"searched: a {rec.measured.label} recording can be searched only in what it measured; "
+                         f"another operator ({s.label}) needs the raw level; got searched={searched!r}")
+    return s
+
+
+def searched_signal(rec: Recording, searched=None) -> dict:
     r"""The signal :func:`find_defects` searches, per rail: the D1 band-passed level of a raw recording
-    (railnb's reading, ``_bandpass.Reading()``), the measured channel itself otherwise. [m]
+    (railnb's reading, ``_bandpass.Reading()``), the measured channel itself otherwise — or, for a
+    raw recording, the operator ``searched``. [m]
 
     Parameters
     ----------
     rec : Recording
         The recording. [-]
+    searched : str, tuple or Measurement, optional
+        Another operator on a raw recording's level, e.g. ``("chord", 3.0)`` (the short waves). [-]
 
     Returns
     -------
@@ -280,10 +295,10 @@ def searched_signal(rec: Recording) -> dict:
     """
     if not isinstance(rec, Recording):
         raise ValueError(f"rec must be a railnb.recording.Recording; got {type(rec).__name__}")
-    if rec.measured.kind != "raw":
+    s = _searched_of(rec, searched)
+    if s == rec.measured:
         return {rail: rec.level(rail) for rail in rec.rails}
-    d1 = measurement("D1")
-    return {rail: measure(rec.level(rail), rec.step, d1, rec.segments) for rail in rec.rails}
+    return {rail: measure(rec.level(rail), rec.step, s, rec.segments) for rail in rec.rails}
 
 
 def searched_measurement(measured) -> Measurement:
@@ -778,7 +793,7 @@ def _fit_located(m, level, segment, located, bank, step, chainage, peak, bounds)
                (low, high), consistent, float(peak), "; ".join(notes))
 
 
-def _prepare(rec, wavelengths):
+def _prepare(rec, wavelengths, searched=None):
     m = rec.measured
     if wavelengths is None:
         low, high = wavelength_bounds(m, rec.step)
@@ -791,9 +806,11 @@ def _prepare(rec, wavelengths):
                           hint="A dip needs more than two samples per wavelength."))
         high = float(check("wavelengths[1]", high, "m", low * GRID_RATIO ** 2,
                            500.0 if m.kind == "band" else None, hint="It must exceed wavelengths[0]."))
-    s = _searched_measurement(m)
+    s = _searched_of(rec, searched)
     bank_m = _bank(m, rec.step, low, high)
-    bank_s = bank_m if s == m else _bank(s, rec.step, *wavelength_bounds(s, rec.step))
+    # another operator searches the wavelengths fitted only: it is asked for a part of the range
+    bank_s = bank_m if s == m else _bank(s, rec.step, *((low, high) if searched is not None else
+                                                        wavelength_bounds(s, rec.step)))
     return m, s, bank_m, bank_s, (low, high)
 
 
@@ -855,6 +872,82 @@ def fit_dip(rec: Recording, rail: str, near, *, within=10.0, wavelengths=None) -
                        (located.footprint[0] + offset, located.footprint[1] + offset), located.hump)
     peak = float(np.max(np.abs(searched[lo - offset:hi - offset + 1])))
     return _fit_located(m, level, segment, located, bank_m, rec.step, rec.chainage, peak, bounds)
+
+
+class DipView(NamedTuple):
+    """A fitted dip beside the data it was fitted to, in the measured domain (:func:`dip_view`)."""
+
+    #: Chainage of the samples shown. [m]
+    chainage: np.ndarray
+    #: The measured signal, less the fit's level and slope for a raw recording. [m]
+    measured: np.ndarray
+    #: The fitted dip as the recording system reports it (:func:`measured_dip`). [m]
+    fitted: np.ndarray
+    #: True on the samples the fit is made over (a raw recording: the dip and half a wavelength either side). [-]
+    fitted_over: np.ndarray
+    #: rms of measured − fitted over those samples. [m]
+    residual: float
+
+
+def dip_view(rec: Recording, rail: str, centre, wavelength, sagitta, *, margin=None) -> DipView:
+    r"""The measured signal around a fitted dip and the dip itself, in the recording's measured domain.
+
+    .. math:: y_i - (b_0 + b_1 x_i) \quad 	ext{beside} \quad lpha\, g(x_i - c; \lambda)
+
+    with (b₀, b₁) the least-squares level and slope of y − αg over the samples the fit is made
+    over (a raw recording's long waves, which the fit takes out the same way; none for a band or
+    a chord), extended over the view.
+
+    Parameters
+    ----------
+    rec : Recording
+        The recording. [-]
+    rail : {"left", "right"}
+        The rail. [-]
+    centre, wavelength, sagitta : float
+        The fitted dip (a row of :func:`find_defects`). [m]
+    margin : float, optional
+        Shown either side of the dip beyond half its wavelength (default: a wavelength, at least
+        10 m). [m]
+
+    Returns
+    -------
+    DipView
+
+    Examples
+    --------
+    >>> from railnb.recording import synthetic
+    >>> rec = synthetic(400.0, spectrum=None, dips=[(200.0, 10.0, 0.010, "left")])
+    >>> v = dip_view(rec, "left", 200.0, 10.0, 0.010)
+    >>> round(float(v.fitted.max()) * 1e3, 3), round(v.residual * 1e6, 3)
+    (10.0, 0.0)
+    """
+    if not isinstance(rec, Recording):
+        raise ValueError(f"rec must be a railnb.recording.Recording; got {type(rec).__name__}")
+    level = rec.level(rail)
+    c = float(check("centre", centre, "m", float(rec.chainage[0]), float(rec.chainage[-1])))
+    lam = float(check("wavelength", wavelength, "m", 0.0, 500.0, low_open=True))
+    alpha = float(check("sagitta", sagitta, "m", 0.0))
+    margin = max(lam, 10.0) if margin is None else float(check("margin", margin, "m", 0.0))
+    i = min(int(np.searchsorted(rec.chainage, c)), len(rec) - 1)
+    _, (a, z) = _segment_of(rec, i)
+    shown = (rec.chainage >= c - 0.5 * lam - margin) & (rec.chainage <= c + 0.5 * lam + margin)
+    shown[:a] = False
+    shown[z:] = False
+    x = rec.chainage[shown]
+    y = level[shown]
+    g = measured_dip(x - c, lam, alpha, rec.measured)
+    if rec.measured.kind == "raw":
+        over = np.abs(x - c) <= max(lam, 4.0 * rec.step)
+    else:
+        big = np.abs(g) >= FOOTPRINT * max(float(np.abs(g).max(initial=0.0)), 1e-300)
+        over = big if big.any() else np.ones(x.size, dtype=bool)
+    if rec.measured.kind == "raw" and over.sum() > BASELINE + 1:
+        B = np.vander(x - c, BASELINE + 1, increasing=True)
+        coef, *_ = np.linalg.lstsq(B[over], (y - g)[over], rcond=None)
+        y = y - B @ coef
+    misfit = (y - g)[over]
+    return DipView(x, y, g, over, float(np.sqrt(np.mean(misfit ** 2))) if misfit.size else 0.0)
 
 
 #: The most dips fitted in one group of marks (each fitted dip is taken out of the signal before the next). [-]
@@ -928,7 +1021,7 @@ def _groups(signal, segments, threshold, join_samples):
     return first, last
 
 
-def find_defects(rec: Recording, threshold, *, wavelengths=None, rails=None, both_within=0.25):
+def find_defects(rec: Recording, threshold, *, wavelengths=None, rails=None, both_within=0.25, searched=None):
     r"""The isolated dips of a recording: found in the searched signal, fitted in the measured domain.
 
     .. math:: |b(x)| \ge b_{thr} \ \Rightarrow\ \text{a defect's lobe}, \qquad
@@ -954,6 +1047,10 @@ def find_defects(rec: Recording, threshold, *, wavelengths=None, rails=None, bot
     both_within : float, optional
         Dips on the two rails are one defect (``rail="both"``) when their centres are within
         this fraction of the shorter wavelength, in [0, 1] (default 0.25). [-]
+    searched : str, tuple or Measurement, optional
+        Search a raw recording in another operator of its level (:func:`searched_signal`),
+        e.g. ``("chord", 3.0)`` for the dips shorter than D1's band, with ``wavelengths`` the
+        range it is to find; the fit stays in the measured domain. [-]
 
     Returns
     -------
@@ -990,8 +1087,8 @@ def find_defects(rec: Recording, threshold, *, wavelengths=None, rails=None, bot
     rails = rec.rails if rails is None else tuple(rails)
     for rail in rails:
         rec.level(rail)
-    m, s, bank_m, bank_s, bounds = _prepare(rec, wavelengths)
-    searched = searched_signal(rec)
+    m, s, bank_m, bank_s, bounds = _prepare(rec, wavelengths, searched)
+    searched = searched_signal(rec, searched)
     step = rec.step
     join = int(np.ceil(_join(s) / step))
     margin = _shift_range(s, step)

@@ -8,8 +8,10 @@ channel otherwise), fits each with a cosine dip in the measured domain, and judg
 inner wheel's lift-off of a curve, the model that holds at the dip's n, EN 14363's force read
 the stricter way, EN 13848-5 D1 by the strictest reading of its filter, FRA's class (a dip in one
 rail is a crosslevel error too) — and with :func:`railnb.assessment.allowable_speed` up to the
-line speed: the speed restriction the dip calls for. The defects come ranked by utilisation,
-largest first: the hotspot list.
+line speed: the speed restriction the dip calls for. Where :class:`railnb.ranking.Ranking`'s
+tables decide a verdict for sure (the paper's model, more than 2 % from every limit, passing at
+every speed below) it is read off them (``exact`` False); elsewhere assess computes it. The
+defects come ranked by utilisation, largest first: the hotspot list.
 
 .. math:: u = \frac{\alpha}{\min_c \alpha_{allow,c}(\lambda, V)}
 
@@ -25,6 +27,24 @@ so that every dip whose utilisation is at least ``report_from`` is found, whatev
 wavelength there. The forces in that bound are the paper's model's, raised where its force may
 be low (by the low-pass overshoot, and below n = 2 by the map's lowest ratio): never a silent
 constant, and the screening says what it took (:attr:`Screening.threshold_text`).
+
+Short dips
+----------
+D1 barely shows a dip shorter than its band's short edge (a 2.2 m, 4 mm dip reads 2.3 mm), while
+such a dip (a joint's, a weld's) loads the wheel hardest. A raw recording is therefore searched a
+second time, in the mid-ordinate of a :data:`SHORT_CHORD` chord of its level, for the wavelengths
+from the shortest its step resolves (four samples a wavelength) up to D1's short edge, from its own
+threshold — the same promise, and at least :data:`SHORT_NOISE_SIGMAS` robust standard deviations of
+the background's short waves, below which no dip can be told from them (the threshold's text then
+says what utilisation may hide there). A short dip on the extent of a longer one found in D1 is that
+one's curvature. A D1 or D2 recording holds no short dips to search: the notes say so.
+
+Where the paper's model does not hold
+-------------------------------------
+Below n = 2 the verdict is the beam model's (:func:`railnb.assessment.assess`): seconds a dip. A
+screening reads those verdicts off the tables with the paper's dynamic increment raised by the
+shipped map's lowest ratio (``model`` "beam (provisional)"), and :meth:`Screening.assessment` runs
+the beam model for the rows asked — or every row with ``beam_verdicts=True``.
 
 When λ cannot be told
 ---------------------
@@ -52,12 +72,12 @@ import numpy as np
 import pandas as pd
 from scipy import constants
 
-from .. import assessment, limits, model_comparison, presets, track
+from .. import assessment, limits, presets, ranking, track
 from .._validation import check
 from .measuring import find_defects, searched_measurement, searched_signal, wavelength_bounds
-from .records import Recording, read_csv
+from .records import Recording, measurement, read_csv
 
-__all__ = ["SECTION_LENGTH", "REPORT_FROM", "DEFECT_COLUMNS", "Screening", "default_threshold", "screen",
+__all__ = ["SECTION_LENGTH", "REPORT_FROM", "SHORT_CHORD", "DEFECT_COLUMNS", "Screening", "default_threshold", "screen",
            "screen_files"]
 
 _KMH = constants.kmh
@@ -70,7 +90,7 @@ DEFECT_COLUMNS = {
     "chainage": "m", "rail": "", "wavelength": "m", "sagitta": "m", "residual": "m", "identifiable": "",
     "wavelength_used": "m", "sagitta_used": "m", "contact_force": "N", "allowable_sagitta": "m",
     "allowable_speed": "m/s", "utilisation": "-", "governed_by": "", "acceptable": "", "model": "",
-    "frequency_ratio": "-", "note": "",
+    "frequency_ratio": "-", "note": "", "exact": "",
 }
 _SECTION_STATUS = ("unsourced: the standard deviation of longitudinal level over 200 m sections is EN 13848-6's "
                    "quantity as railnb's notes have it; no quality class is given")
@@ -85,16 +105,17 @@ def _gain(m, wavelength):
 
 
 def default_threshold(measured, speed, case=presets.CASE_STUDY, vehicle=None, *, track_class=None, curve=None,
-                      damping_ratio=0.0, report_from=REPORT_FROM, wavelengths=None, step=0.25):
+                      damping_ratio=0.0, report_from=REPORT_FROM, wavelengths=None, step=0.25, searched=None):
     r"""The searched signal's magnitude from which every dip of utilisation ≥ ``report_from`` is found. [m]
 
     .. math:: b_{thr} = u_{rep}\, \min_{\lambda}\ \alpha^*(\lambda)\, G(\lambda)
 
-    with α*(λ) the smallest allowable sagitta of the criteria at the line speed (the paper's
-    allowable sagitta of the contact force and the inner wheel's lift-off, raised for where its
-    force may be low — divided by :data:`railnb.assessment.LOWPASS_OVERSHOOT`, and below
-    n = :data:`railnb.assessment.PAPER_MODEL_FROM_N` times the shipped map's lowest ratio —, EN
-    13848-5 D1 by the strictest reading, FRA's class for a dip in one rail) and G(λ) the
+    with α*(λ) the smallest allowable sagitta of the criteria at the line speed
+    (:meth:`railnb.ranking.Ranking.allowable`: the paper's allowable sagitta of the contact force
+    by the stricter reading and of the inner wheel's lift-off — below
+    n = :data:`railnb.assessment.PAPER_MODEL_FROM_N` divided by the shipped map's lowest ratio,
+    where the beam model's force may be higher —, EN 13848-5 D1 by the strictest reading, FRA's
+    class for a dip in one rail) and G(λ) the
     searched signal's peak per unit sagitta (:func:`railnb.limits.band_mean_to_peak` of the
     band, or the chord's factor), over 48 wavelengths log-spaced over the range the searched signal
     shows a dip in: the band's (D1: 3–25 m), or up to twice a chord. A dip outside it is found
@@ -114,6 +135,9 @@ def default_threshold(measured, speed, case=presets.CASE_STUDY, vehicle=None, *,
         The range (default: the band's, or up to twice the chord). [m]
     step : float, optional
         The recording's step (for the default range). [m]
+    searched : str, tuple or Measurement, optional
+        Another operator a raw recording is searched in (:func:`railnb.recording.searched_signal`),
+        e.g. the short chord of the short-wave search, with ``wavelengths`` its range. [-]
 
     Returns
     -------
@@ -126,33 +150,24 @@ def default_threshold(measured, speed, case=presets.CASE_STUDY, vehicle=None, *,
 
     >>> thr, why = default_threshold("raw", 160 / 3.6)
     >>> round(thr * 1e3, 2), why.split(":")[0]
-    (3.29, 'half of the smallest D1 level a dip reaching its allowable sagitta at 160 km/h makes')
+    (4.11, 'half of the smallest D1 level a dip reaching its allowable sagitta at 160 km/h makes')
     """
     V = float(check("speed", speed, "m/s", 0.0, 300.0 * _KMH * (1 + 1e-12), low_open=True))
     u = float(check("report_from", report_from, "-", 0.0, 1.0, low_open=True))
-    m = searched_measurement(measured)
+    m = searched_measurement(measured) if searched is None else measurement(searched)
     if wavelengths is None:  # where the searched signal shows a dip: the band, or up to twice the chord
         lo, hi = wavelength_bounds(measured, step)
         lo, hi = (max(lo, m.band[0]), min(hi, m.band[1])) if m.kind == "band" else (lo, min(hi, 2.0 * m.chord))
     else:
         lo, hi = (float(w) for w in wavelengths)
     lam = np.geomspace(lo, hi, 48)
-    wheel = assessment.wheel_loads(case, vehicle, curve)
-    Q, m_nsm, semi = wheel.Q, wheel.m_nsm, wheel.semi_static
-    period = float(track.natural_period(case.h_track, m_nsm, case.m_track))
-    lam = lam[lam / (V * period) <= 1000.0]
-    force = assessment.allowable_sagitta(lam, V, Q, case.h_track, m_nsm, case.m_track,
-                                         limits.wheel_force_limit(V, Q), semi, damping_ratio, reading="unfiltered")
-    border = model_comparison.paper_model_border()
-    n = lam / (V * period)
-    low = np.where(n < assessment.PAPER_MODEL_FROM_N, border.lowest_ratio, 1.0)
-    dynamics = np.minimum(force.force_limited / assessment.LOWPASS_OVERSHOOT, force.lift_off) * low
-    allowed = [dynamics, np.asarray(limits.en13848_allowable_sagitta(np.minimum(lam, 500.0), V).value)]
-    if track_class is not None:
-        curved, cant = limits.curve_cant_deficiency(curve)
-        allowed.append(np.asarray(limits.fra_allowable_sagitta(lam, track_class, rails="one", curved=curved,
-                                                               cant_deficiency=cant).value))
-    smallest = np.min(allowed, axis=0) * np.asarray(_gain(m, lam))
+    period = float(track.natural_period(case.h_track, assessment.wheel_loads(case, vehicle, curve).m_nsm,
+                                        case.m_track))
+    lam = lam[(lam / (V * period) <= 1000.0) & (lam >= limits.D1_TABLE_RANGE[0])]
+    r = ranking.Ranking(lam, "one" if track_class is not None else "both", case, vehicle, track_class=track_class,
+                        curve=curve, damping_ratio=damping_ratio)
+    criteria, _, _ = r.allowable(V)
+    smallest = np.min(np.vstack(list(criteria.values())), axis=0) * np.asarray(_gain(m, lam))
     k = int(np.argmin(smallest))
     fraction = "half" if u == 0.5 else f"{u:g} times"
     what = (f"{fraction} of the smallest {m.name} {'level' if m.kind == 'band' else 'mid-ordinate'} a dip reaching its "
@@ -180,7 +195,8 @@ class Screening:
         ``start``, ``end`` [m], ``rail``, ``std`` [m]: the searched level's standard deviation
         per 200 m section (status in ``sections.attrs``).
     assessments : dict
-        The :class:`railnb.assessment.Assessment` of each defect, by its row's index.
+        The :class:`railnb.assessment.Assessment` of each defect whose verdict assess computed
+        (``exact``), by its row's label; :meth:`assessment` gives any row's.
     speed : float
         The line speed. [m/s]
     threshold : float
@@ -194,6 +210,14 @@ class Screening:
     unexplained : pandas.DataFrame
         Marks of the searched signal whose fitted cosine dip stays under half the threshold in
         the searched signal: no dip of that shape; not judged.
+    found : pandas.DataFrame
+        The defects as found and fitted (:func:`railnb.recording.find_defects`), before any
+        verdict: what :meth:`at` judges again at another speed.
+    measured, step
+        What the recording measured and its step (for the threshold another speed needs).
+    short_threshold, short_threshold_text
+        The threshold of the short-wave search of a raw recording (the :data:`SHORT_CHORD` chord's
+        mid-ordinate) and what it is; None where there was none.
     """
 
     defects: pd.DataFrame
@@ -205,21 +229,93 @@ class Screening:
     notes: tuple = ()
     options: dict = field(default_factory=dict, repr=False)
     unexplained: pd.DataFrame = field(default_factory=pd.DataFrame, repr=False)
+    found: pd.DataFrame = field(default_factory=pd.DataFrame, repr=False)
+    measured: object = field(default=None, repr=False)
+    step: float = field(default=0.25, repr=False)
+    short_threshold: object = None
+    short_threshold_text: str = ""
+
+    def at(self, speed) -> "Screening":
+        """The same defects judged at another line speed ``speed`` [m/s]: no search and no fit
+        again, the verdicts only (tables, and assess where they cannot decide).
+
+        The threshold stays the one the recording was searched with. At a higher speed a dip
+        under it may reach a utilisation of ``report_from``: the notes then say so, with the
+        threshold that speed would take — screen again there to be sure none is missed.
+        """
+        V = float(check("speed", speed, "m/s", 0.0, 300.0 * _KMH * (1 + 1e-12), low_open=True,
+                        hint="The standards' tables railnb has end at 300 km/h."))
+        o = self.options
+        defects, assessments = _judge(self.found, V, o)
+        notes = [n for n in self.notes if not n.startswith("Allowable speeds are searched up to")]
+        notes.append(f"Allowable speeds are searched up to the line speed, {V / _KMH:.0f} km/h.")
+        for searched, had, needed in self.thresholds_at(V):
+            if needed < had * (1 - 1e-9):
+                notes.append(f"Searched in {searched} at {self.speed / _KMH:.0f} km/h from {had * 1e3:.3g} mm; at "
+                             f"{V / _KMH:.0f} km/h every dip of utilisation ≥ {o['report_from']:g} there needs "
+                             f"{needed * 1e3:.3g} mm: screen again at this speed to be sure none is missed.")
+        return Screening(defects, self.sections, assessments, V, self.threshold, self.threshold_text, tuple(notes),
+                         o, self.unexplained, self.found, self.measured, self.step, self.short_threshold,
+                         self.short_threshold_text)
+
+    def assessment(self, index) -> assessment.Assessment:
+        """The full verdict of the defect in row ``index`` of :attr:`defects` (its label): every
+        criterion with its value, limit, status and source — :func:`railnb.assessment.assess` of the
+        wavelength and sagitta the verdict used, computed when first asked for a row whose verdict
+        was read off the tables (``exact`` False), and kept."""
+        if index in self.assessments:
+            return self.assessments[index]
+        try:
+            row = self.defects.loc[index]
+        except KeyError:
+            raise ValueError(f"index must be a row label of Screening.defects (0–{len(self.defects) - 1} as "
+                             f"rows are found); got {index!r}") from None
+        o = self.options
+        if not np.isfinite(row["utilisation"]):
+            raise ValueError(f"index: the defect at {row['chainage']:.1f} m was not judged ({row['note']})")
+        a = assessment.assess(float(row["wavelength_used"]), float(row["sagitta_used"]), self.speed, o["case"],
+                              o["vehicle"], track_class=o["track_class"], traffic=o["traffic"],
+                              rails="both" if row["rail"] == "both" else "one", curve=o["curve"],
+                              damping_ratio=o["damping_ratio"])
+        self.assessments[index] = a
+        return a
 
     @property
     def failing(self) -> pd.DataFrame:
         """The defects that are not acceptable, worst first."""
         return self.defects[~self.defects["acceptable"]]
 
-    def to_csv(self, path):
-        """Write :attr:`defects` as CSV with a row of units (:func:`railnb.export.write_csv`'s
-        layout: names, units, data). Returns the path."""
+    def thresholds_at(self, speed):
+        """[(what was searched, its threshold, the one ``speed`` [m/s] would take)] for each search
+        (D1, and the short chord's for a raw recording): where the last is lower, a dip of utilisation
+        ``report_from`` at that speed may have gone unseen. Empty if the recording is unknown."""
+        if self.measured is None:
+            return []
+        o = self.options
+        kwargs = dict(track_class=o["track_class"], curve=o["curve"], damping_ratio=o["damping_ratio"],
+                      report_from=o["report_from"], step=self.step)
+        out = [(searched_measurement(self.measured).name, self.threshold,
+                default_threshold(self.measured, speed, o["case"], o["vehicle"], **kwargs)[0])]
+        if self.short_threshold is not None:
+            low = wavelength_bounds(self.measured, self.step)[0]
+            out.append((f"the {SHORT_CHORD:g} m chord", self.short_threshold,
+                        default_threshold(self.measured, speed, o["case"], o["vehicle"], wavelengths=(low, SHORT_CHORD),
+                                          searched=("chord", SHORT_CHORD), **kwargs)[0]))
+        return out
+
+    def csv_text(self) -> str:
+        """:attr:`defects` as CSV text with a row of units (:func:`railnb.export.write_csv`'s layout:
+        names, units, data), SI, the hotspot list's order."""
         table = self.defects[list(DEFECT_COLUMNS)]
         header = pd.DataFrame([list(DEFECT_COLUMNS.values())], columns=list(DEFECT_COLUMNS))
-        body = table.astype({"identifiable": str, "acceptable": str})
+        body = table.astype({"identifiable": str, "acceptable": str, "exact": str})
+        return pd.concat([header, body.astype(object)], ignore_index=True).to_csv(index=False, lineterminator="\n")
+
+    def to_csv(self, path):
+        """Write :meth:`csv_text` to ``path`` (UTF-8; parent folders are created). Returns the path."""
         path = Path(path)
         path.parent.mkdir(parents=True, exist_ok=True)
-        pd.concat([header, body.astype(object)], ignore_index=True).to_csv(path, index=False)
+        path.write_text(self.csv_text(), encoding="utf-8")
         return path
 
 
@@ -284,31 +380,37 @@ def _by_bound(candidates, speed, case, vehicle, kwargs):
 
 
 def _sections(rec, signals):
+    """The searched level's standard deviation (population: ddof 0) per 200 m section and rail."""
     rows = []
+    key = np.floor(rec.chainage / SECTION_LENGTH).astype(np.int64)
     for rail, values in signals.items():
-        start = np.floor(rec.chainage / SECTION_LENGTH) * SECTION_LENGTH
-        frame = pd.DataFrame({"start": start, "level": values}).dropna()
-        for s, group in frame.groupby("start", sort=True):
-            if len(group) >= 2:
-                rows.append((float(s), float(s) + SECTION_LENGTH, rail, float(group["level"].std(ddof=0)),
-                             len(group)))
+        ok = np.isfinite(values)
+        k, v = key[ok], np.asarray(values, dtype=float)[ok]
+        first = k.min(initial=0)
+        count = np.bincount(k - first)
+        total = np.bincount(k - first, v)
+        mean = np.divide(total, count, out=np.zeros(count.size), where=count > 0)
+        square = np.bincount(k - first, (v - mean[k - first]) ** 2)
+        for j in np.flatnonzero(count >= 2):
+            s0 = float(first + j) * SECTION_LENGTH
+            rows.append((s0, s0 + SECTION_LENGTH, rail, float(np.sqrt(square[j] / count[j])), int(count[j])))
     sections = pd.DataFrame(rows, columns=["start", "end", "rail", "std", "samples"])
     sections.attrs.update(units={"start": "m", "end": "m", "rail": "", "std": "m", "samples": "-"},
                           status=_SECTION_STATUS)
     return sections
 
 
-def _find(rec, threshold, chunk_length, overlap):
+def _find(rec, threshold, chunk_length, overlap, **search):
     """find_defects over the whole recording or chunk by chunk (the same defects)."""
     if chunk_length is None or chunk_length >= rec.length:
-        return find_defects(rec, threshold)
+        return find_defects(rec, threshold, **search)
     parts = []
     first, last = float(rec.chainage[0]), float(rec.chainage[-1])
     start = first
     while start <= last:
         end = start + chunk_length
         piece = rec.between(max(first, start - overlap), min(last, end + overlap))
-        found = find_defects(piece, threshold)
+        found = find_defects(piece, threshold, **search)
         parts.append(found[(found["chainage"] >= start) & (found["chainage"] < end)])
         start = end
     table = pd.concat(parts, ignore_index=True)
@@ -316,9 +418,50 @@ def _find(rec, threshold, chunk_length, overlap):
     return table.sort_values("chainage", ignore_index=True)
 
 
+#: The chord whose mid-ordinate searches a raw recording for the dips shorter than D1's band: it sees
+#: every dip up to its own length at its full depth, and the long waves hardly. [m]
+SHORT_CHORD = 3.0
+#: The short-wave search's threshold is at least this many robust standard deviations (1.4826 × the
+#: median absolute deviation) of the short chord's signal: below it a dip cannot be told from the
+#: background's short waves, and the notes say which utilisation may hide there. [-]
+SHORT_NOISE_SIGMAS = 4.0
+
+
+def _short_search(rec):
+    """(searched operator, wavelengths) of the short-wave search of a raw recording, or None: dips from
+    the shortest the step resolves up to D1's short edge (:data:`SHORT_CHORD`), fitted up to twice it."""
+    if rec.measured.kind != "raw":
+        return None
+    low = wavelength_bounds(rec.measured, rec.step)[0]
+    if low >= limits.BANDS["D1"][0]:
+        return None
+    return measurement(("chord", SHORT_CHORD)), (low, 2.0 * SHORT_CHORD)
+
+
+def _outside_long(short, long):
+    """The rows of ``short`` (the short-wave search's) that are short dips of their own: a fitted λ up to
+    the D1 band's short edge, and not on the extent of a dip the D1 search found on that rail (a long dip's
+    curvature shows in a short chord too)."""
+    if short.empty:
+        return short
+    keep = short["wavelength"].to_numpy() <= limits.BANDS["D1"][0] * (1 + 1e-9)
+    for i, (c, rail) in enumerate(zip(short["chainage"], short["rail"])):
+        if not keep[i] or long.empty:
+            continue
+        same = long[(long["rail"] == rail) | (long["rail"] == "both") | (rail == "both")]
+        keep[i] = not bool(np.any(np.abs(same["chainage"] - c) <= 0.5 * same["wavelength"] + 0.25 * SHORT_CHORD))
+    return short[keep]
+
+
 def screen(rec, speed, case=presets.CASE_STUDY, vehicle=None, *, track_class=None, traffic="passenger", curve=None,
-           damping_ratio=0.0, chunk_length=None, threshold=None, report_from=REPORT_FROM) -> Screening:
+           damping_ratio=0.0, chunk_length=None, threshold=None, report_from=REPORT_FROM, short_waves=True,
+           short_threshold=None, beam_verdicts=False) -> Screening:
     r"""Every isolated dip of a recording found, fitted, loaded, judged at the line speed and ranked.
+
+    A raw recording is searched twice: in D1 (3–25 m), and — for the dips shorter than D1's band,
+    which it barely shows (a joint's, a weld's) — in the mid-ordinate of a :data:`SHORT_CHORD` chord
+    of the same level, each with its own threshold; a short dip on the extent of a longer one found
+    in D1 is that one's curvature, not a dip of its own.
 
     Parameters
     ----------
@@ -348,12 +491,23 @@ def screen(rec, speed, case=presets.CASE_STUDY, vehicle=None, *, track_class=Non
         :func:`default_threshold`. [m]
     report_from : float, optional
         The default threshold's utilisation, in (0, 1]. [-]
+    short_waves : bool, optional
+        Search a raw recording for the dips shorter than D1's band too (default True). [-]
+    short_threshold : float, optional
+        The short chord's mid-ordinate that marks a defect [m]; default :func:`default_threshold`
+        over the wavelengths from the shortest the step resolves to D1's short edge, and at least
+        :data:`SHORT_NOISE_SIGMAS` robust standard deviations of the background's short waves. [m]
+    beam_verdicts : bool, optional
+        Run the beam model for every dip where the paper's model does not hold (n < 2: seconds
+        each). Default False: their verdict is read off the tables with the paper's dynamic
+        increment raised by the shipped map's lowest ratio, ``model`` "beam (provisional)", and
+        :meth:`Screening.assessment` runs the beam model for the rows asked. [-]
 
     Returns
     -------
     Screening
-        ``defects`` ranked by utilisation, ``sections``, ``assessments``, the threshold and what
-        it is, notes.
+        ``defects`` ranked by utilisation, ``sections``, ``assessments``, the thresholds and what
+        they are, notes.
 
     Notes
     -----
@@ -396,14 +550,43 @@ def screen(rec, speed, case=presets.CASE_STUDY, vehicle=None, *, track_class=Non
     if chunk_length is not None:
         chunk_length = float(check("chunk_length", chunk_length, "m", 2.0 * overlap, low_open=True,
                                    hint=f"A chunk needs at least twice its overlap ({overlap:.4g} m) to be worth it."))
-    found = _find(rec, threshold, chunk_length, overlap)
-    # a mark whose fitted dip does not reach half the threshold in the searched signal is no dip
-    # of that shape (a hump's flank, a wave of the background): kept apart, counted, not judged
-    explained = np.asarray(found["sagitta"] * _gain(m, np.clip(found["wavelength"], 1e-3, 500.0))) >= 0.5 * threshold
-    unexplained = found[~explained].copy()
-    found = found[explained]
+    found, unexplained = _explained(_find(rec, threshold, chunk_length, overlap), m, threshold)
+    humps = found.attrs.get("humps_left_out", 0)
+    short = _short_search(rec) if short_waves else None
+    short_text = ""
+    if short is not None:
+        chord, span = short
+        if short_threshold is None:
+            short_threshold, short_text = default_threshold(
+                rec.measured, V, case, vehicle, track_class=track_class, curve=curve, damping_ratio=damping_ratio,
+                report_from=report_from, wavelengths=(span[0], SHORT_CHORD), step=rec.step, searched=chord)
+            floor = SHORT_NOISE_SIGMAS * max(_robust_std(v) for v in searched_signal(rec, chord).values())
+            if floor > short_threshold:
+                hidden = report_from * floor / short_threshold
+                short_text += (f"; raised to {floor * 1e3:.3g} mm, {SHORT_NOISE_SIGMAS:g} robust standard deviations of "
+                               f"the background's short waves, which a dip under it cannot be told from: a dip "
+                               f"shorter than {SHORT_CHORD:g} m of utilisation up to {hidden:.2g} may hide there")
+                short_threshold = floor
+        else:
+            short_threshold = float(check("short_threshold", short_threshold, "m", 0.0, low_open=True))
+            short_text = f"given: {short_threshold * 1e3:.3g} mm of the {SHORT_CHORD:g} m chord's mid-ordinate"
+        more, apart = _explained(_find(rec, short_threshold, chunk_length, overlap, searched=chord, wavelengths=span),
+                                 chord, short_threshold)
+        humps += more.attrs.get("humps_left_out", 0)
+        more = _outside_long(more, found).copy()
+        more["note"] = [("; " if n else "").join([n, f"found by the short-wave search ({SHORT_CHORD:g} m chord)"])
+                        for n in more["note"]]
+        attrs = found.attrs
+        found = pd.concat([found, more], ignore_index=True).sort_values("chainage", kind="stable", ignore_index=True)
+        found.attrs = attrs
+        unexplained = pd.concat([unexplained, apart], ignore_index=True)
+    else:
+        short_threshold = None
+    # words as objects, whatever pandas infers (its string dtype for some frames, object for an empty one)
+    found = found.astype({c: object for c in ("rail", "fitted_on", "note") if c in found.columns})
     options = dict(case=case, vehicle=vehicle, track_class=track_class, traffic=traffic, curve=curve,
-                   damping_ratio=float(damping_ratio), report_from=report_from)
+                   damping_ratio=float(damping_ratio), report_from=report_from, short_waves=bool(short_waves),
+                   beam_verdicts=bool(beam_verdicts))
     defects, assessments = _judge(found, V, options)
     notes = [
         "The recording car measures loaded track; the limits apply to the track as measured, and the models are of "
@@ -419,29 +602,147 @@ def screen(rec, speed, case=presets.CASE_STUDY, vehicle=None, *, track_class=Non
         notes.append(f"{len(unexplained)} marks of the searched signal are not explained by a cosine dip (the fitted "
                      "dip's own signal stays under half the threshold): listed apart (Screening.unexplained), not "
                      "judged.")
-    humps = found.attrs.get("humps", 0) if hasattr(found, "attrs") else 0
     if humps:
         notes.append(f"{humps} humps (upward features) were found and left out: railnb judges dips.")
+    provisional = int((defects["model"] == "beam (provisional)").sum()) if len(defects) else 0
+    if provisional:
+        notes.append(f"{provisional} defects lie where the paper's model does not hold (n < "
+                     f"{assessment.PAPER_MODEL_FROM_N:g}): their verdict is provisional, the paper's increment raised by "
+                     "the shipped map's lowest ratio; Screening.assessment(i) runs the beam model for one, "
+                     "screen(..., beam_verdicts=True) for all.")
+    low = wavelength_bounds(rec.measured, rec.step)[0]
+    notes.append(f"At this recording's step ({rec.step:g} m) the fit resolves dips from {low:.3g} m on (four samples "
+                 "a wavelength): a shorter dip is not seen.")
+    if short is not None:
+        notes.append(f"Dips shorter than D1's band were searched in the mid-ordinate of a {SHORT_CHORD:g} m chord of "
+                     f"the raw level from {short_threshold * 1e3:.3g} mm: {short_text}.")
+    elif rec.measured.kind == "band":
+        notes.append(f"A {rec.measured.name} recording barely holds dips shorter than its band's short edge "
+                     f"({rec.measured.band[0]:g} m): such dips (joints, welds) are not screened here.")
     sections = _sections(rec, searched_signal(rec))
-    return Screening(defects, sections, assessments, V, float(threshold), why, tuple(notes), options, unexplained)
+    return Screening(defects, sections, assessments, V, float(threshold), why, tuple(notes), options, unexplained, found,
+                     rec.measured, rec.step, short_threshold, short_text)
+
+
+def _robust_std(values):
+    """1.4826 × the median absolute deviation of the finite values: the standard deviation of a normal
+    background, not raised by the dips in it."""
+    v = np.asarray(values, dtype=float)
+    v = v[np.isfinite(v)]
+    return float(1.4826 * np.median(np.abs(v - np.median(v)))) if v.size else 0.0
+
+
+def _explained(found, m, threshold):
+    """(the marks a cosine dip explains, the others): a mark whose fitted dip does not reach half the
+    threshold in the searched signal ``m`` is no dip of that shape (a hump's flank, a wave of the
+    background) — kept apart, counted, not judged."""
+    explained = np.asarray(found["sagitta"] * _gain(m, np.clip(found["wavelength"], 1e-3, 500.0))) >= 0.5 * threshold
+    kept = found[explained]
+    kept.attrs = found.attrs
+    return kept, found[~explained].copy()
+
+
+def _candidates(found):
+    """(row label, λ, α) of every candidate of every defect: its fit, and where λ is not resolved each
+    wavelength consistent with the data with its best sagitta."""
+    rows, lams, alphas = [], [], []
+    for label, lam, alpha, ok, consistent in zip(found.index, found["wavelength"], found["sagitta"],
+                                                 found["identifiable"], found["consistent"]):
+        pairs = [(float(lam), float(alpha))]
+        if not bool(ok):
+            c = np.asarray(consistent, dtype=float)
+            if c.size:
+                pairs += [(float(x), float(a)) for x, a in c.T]
+        for x, a in pairs:
+            rows.append(label)
+            lams.append(x)
+            alphas.append(a)
+    return np.array(rows, dtype=object), np.array(lams), np.array(alphas)
+
+
+def _tabled(found, speed, options):
+    """The verdicts the tables give for sure (:class:`railnb.ranking.Ranking`), by row label: the rows
+    whose every candidate the paper's model judges more than the band from every limit, that pass,
+    and whose dynamics surely pass at every speed below (so that the allowable speed is the line
+    speed's). Returns {label: (λ, α, contact force, allowable sagitta, utilisation, governed by, n)}."""
+    if found.empty:
+        return {}
+    labels, lams, alphas = _candidates(found)
+    rails = np.array(["both" if found.at[label, "rail"] == "both" else "one" for label in labels], dtype=object)
+    inside = (lams >= limits.D1_TABLE_RANGE[0]) & (lams <= limits.D1_TABLE_RANGE[1])
+    if not inside.any():
+        return {}
+    r = ranking.Ranking(lams[inside], rails[inside], options["case"], options["vehicle"],
+                        track_class=options["track_class"], traffic=options["traffic"], curve=options["curve"],
+                        damping_ratio=options["damping_ratio"])
+    j = r.judge(alphas[inside], speed)
+    low = min(5.0 * _KMH, 0.5 * speed)
+    calm = r.surely_pass_below(alphas[inside], speed, low)
+    good = np.zeros(lams.size, dtype=bool)
+    good[inside] = j.sure & j.acceptable
+    beam = np.zeros(lams.size, dtype=bool)
+    beam[inside] = j.model == "beam"
+    at = np.full(lams.size, -1)
+    at[inside] = np.arange(inside.sum())
+    out, provisional = {}, []
+    for label in found.index:
+        mine = np.flatnonzero(labels == label)
+        if not inside[mine].all():
+            continue
+        k = mine[int(np.argmax(j.utilisation[at[mine]]))]  # the most unfavourable candidate
+        i = at[k]
+        if good[mine].all() and calm[i]:
+            out[label] = (float(lams[k]), float(alphas[k]), float(j.contact_force[i]), float(j.allowable_sagitta[i]),
+                          float(j.utilisation[i]), str(j.governed_by[i]), float(j.frequency_ratio[i]), mine.size - 1,
+                          "paper", speed)
+        elif beam[mine].any() and not options.get("beam_verdicts", False):
+            provisional.append((label, k, i, mine.size - 1))
+    if provisional:  # the beam model's ground, judged off the tables with the paper's increment raised
+        idx = np.array([i for _, _, i, _ in provisional])
+        allowed = ranking.Ranking(r.wavelengths[idx], r.rails[idx], options["case"], options["vehicle"],
+                                  track_class=options["track_class"], traffic=options["traffic"],
+                                  curve=options["curve"], damping_ratio=options["damping_ratio"]
+                                  ).allowable_speeds(alphas[inside][idx], speed, low)
+        for (label, k, i, others), v in zip(provisional, allowed):
+            out[label] = (float(lams[k]), float(alphas[k]), float(j.contact_force[i]), float(j.allowable_sagitta[i]),
+                          float(j.utilisation[i]), str(j.governed_by[i]), float(j.frequency_ratio[i]), others,
+                          "beam (provisional)", float(v))
+    return out
 
 
 def _judge(found, speed, options):
-    """The verdict of each defect found, as the table's columns; ranked by utilisation."""
+    """The verdict of each defect found, as the table's columns; ranked by utilisation. Read off the
+    tables where they are sure (:func:`_tabled`), from :func:`railnb.assessment.assess` elsewhere."""
     case, vehicle = options["case"], options["vehicle"]
+    tabled = _tabled(found, speed, options)
     rows, assessments = [], {}
     for i, row in found.iterrows():
+        if i in tabled:
+            lam, alpha, force, allowed, u, governed, n, others, model, allowed_speed = tabled[i]
+            note = str(row.get("note") or "")
+            if others:
+                note = ((note + "; ") if note else "") + (f"λ not resolved: judged at the most unfavourable "
+                                                          f"consistent λ, {lam:.3g} m ({others} considered)")
+            if model != "paper":
+                note = ((note + "; ") if note else "") + (
+                    f"provisional: n = {n:.3g} < {assessment.PAPER_MODEL_FROM_N:g}, where the beam model gives the "
+                    "verdict; here the paper's increment raised by the shipped map's lowest ratio "
+                    "(Screening.assessment runs the beam model)")
+            rows.append((lam, alpha, force, allowed, allowed_speed, u, governed, bool(u <= 1.0 and allowed_speed >= speed
+                                                                                     * (1 - 1e-12)),
+                         model, n, note, False))
+            continue
         a, lam, alpha, allowed_speed, note = _verdict(row, speed, case, vehicle, options)
         if a is None:
             rows.append((lam, alpha, math.nan, math.nan, allowed_speed, math.inf, "not judged", False, "", math.nan,
-                         note))
+                         note, True))
             continue
         assessments[i] = a
         rows.append((lam, alpha, float(a.criterion(assessment.WHEEL_FORCE).value), float(a.governing.allowable_sagitta),
                      float(allowed_speed), float(a.utilisation), a.governing.name, bool(a.acceptable), a.model,
-                     float(a.value("frequency ratio")), note))
+                     float(a.value("frequency ratio")), note, True))
     columns = ["wavelength_used", "sagitta_used", "contact_force", "allowable_sagitta", "allowable_speed",
-               "utilisation", "governed_by", "acceptable", "model", "frequency_ratio", "note"]
+               "utilisation", "governed_by", "acceptable", "model", "frequency_ratio", "note", "exact"]
     verdicts = pd.DataFrame(rows, columns=columns, index=found.index)
     table = pd.concat([found.drop(columns=[c for c in ("note",) if c in found.columns]), verdicts], axis=1)
     order = table.sort_values(["utilisation", "chainage"], ascending=[False, True]).index
