@@ -10,6 +10,7 @@ import pytest
 
 pytest.importorskip("pandas")
 
+from railnb.recording import shipped  # noqa: E402
 from railnb import recording, units  # noqa: E402
 from railnb.dashboards import growth as dash  # noqa: E402
 
@@ -22,9 +23,9 @@ _spec.loader.exec_module(recordings)
 @pytest.fixture(scope="module")
 def line():
     runs = [recording.read_csv(recordings.growth_file(k), chainage=("km", "m"), left="left level",
-                               right="right level") for k in range(len(recordings.GROWTH_DATES))]
+                               right="right level") for k in range(len(shipped.GROWTH_DATES))]
     screenings = [recording.screen(r, units.kmh_to_ms(160.0)) for r in runs]
-    comparison = recording.compare(screenings, recordings.GROWTH_DATES, recordings=runs, max_offset=20.0, window=500.0)
+    comparison = recording.compare(screenings, shipped.GROWTH_DATES, recordings=runs, max_offset=20.0, window=500.0)
     return comparison, screenings, runs
 
 

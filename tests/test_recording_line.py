@@ -10,6 +10,7 @@ import pytest
 pytest.importorskip("pandas")
 
 from railnb import assessment, recording  # noqa: E402
+from railnb.recording import shipped as answer_key  # noqa: E402
 
 ROOT = Path(__file__).resolve().parents[1]
 _spec = importlib.util.spec_from_file_location("railnb_scripts_recordings", ROOT / "scripts" / "recordings.py")
@@ -36,15 +37,15 @@ def screened(shipped):
 
 def test_the_shipped_file_is_what_the_script_writes(tmp_path, shipped):
     again = _read(recordings.write_line(tmp_path / "line.csv"))
-    assert again.step == shipped.step == recordings.LINE_STEP
+    assert again.step == shipped.step == answer_key.LINE_STEP
     np.testing.assert_array_equal(again.chainage, shipped.chainage)
     for rail in ("left", "right"):  # the file holds the level to 1 µm
         np.testing.assert_allclose(again.level(rail), shipped.level(rail), rtol=0, atol=1e-9)
 
 
 def test_the_file_reads_as_the_line_it_was_made_from(shipped):
-    line = recordings.line_20km()
-    assert shipped.chainage[0] == 0.0 and shipped.chainage[-1] == pytest.approx(recordings.LINE_LENGTH - 0.5)
+    line = answer_key.line_20km()
+    assert shipped.chainage[0] == 0.0 and shipped.chainage[-1] == pytest.approx(answer_key.LINE_LENGTH - 0.5)
     assert any("revers" in note for note in shipped.notes)  # the file's chainage decreases
     for rail in ("left", "right"):
         np.testing.assert_allclose(shipped.level(rail), line.level(rail), rtol=0, atol=0.6e-6)
@@ -54,7 +55,7 @@ def test_every_planted_dip_the_threshold_promises_is_found(screened):
     """The threshold's promise (threshold_text): every dip of 3–25 m whose true utilisation at the line speed
     is ≥ 0.5 is found within a quarter of its wavelength."""
     promised = []
-    for centre, lam, alpha, rail in recordings.LINE_DIPS:
+    for centre, lam, alpha, rail in answer_key.LINE_DIPS:
         if not 3.0 <= lam <= 25.0:
             continue
         true = assessment.assess(lam, alpha, LINE_SPEED, track_class=LINE_CLASS,
@@ -69,7 +70,7 @@ def test_every_planted_dip_the_threshold_promises_is_found(screened):
 
 def test_the_planted_dips_rank_above_the_background(screened):
     table = screened.defects
-    planted = np.array([c for c, *_ in recordings.LINE_DIPS])
+    planted = np.array([c for c, *_ in answer_key.LINE_DIPS])
     near = np.array([np.min(np.abs(planted - c)) < 2.0 for c in table["chainage"]])
     assert near.sum() >= 20
     # the worst ten are planted dips, and no background feature reaches the worst planted dip's half
@@ -89,7 +90,7 @@ def test_marks_no_cosine_dip_explains_are_listed_apart(screened):
     """The background's waves the fit cannot call a dip: counted in a note, not judged, and none a planted dip."""
     apart = screened.unexplained
     assert len(apart) > 0 and any(f"{len(apart)} marks" in note for note in screened.notes)
-    planted = np.array([c for c, *_ in recordings.LINE_DIPS])
+    planted = np.array([c for c, *_ in answer_key.LINE_DIPS])
     assert all(np.min(np.abs(planted - c)) > 2.0 for c in apart["chainage"])
     assert not set(np.round(apart["chainage"], 3)) & set(np.round(screened.defects["chainage"], 3))
 
@@ -100,5 +101,5 @@ def test_the_answer_key_is_the_dips_the_script_planted(tmp_path):
     import pandas as pd
 
     key = pd.read_csv(recordings.LINE_DIPS_FILE, skiprows=[1])
-    assert list(key.columns) == ["chainage", "wavelength", "sagitta", "rail"] and len(key) == len(recordings.LINE_DIPS)
+    assert list(key.columns) == ["chainage", "wavelength", "sagitta", "rail"] and len(key) == len(answer_key.LINE_DIPS)
     assert key.iloc[6].tolist() == [5520.0, 25.0, 0.022, "both"]

@@ -87,6 +87,25 @@ def test_notebooks_assert_their_sentences_in_hidden_guard_cells():
                 assert hidden, f"{where} is a guard but not hidden"
 
 
+
+#: The longest first line of a hidden cell: JupyterLab shows it, unwrapped, in the cell's place.
+#: 116 characters overflowed the notebook by 7 px at 1366 x 768 with the file browser open.
+HIDDEN_FIRST_LINE = 100
+
+
+def test_a_hidden_cells_first_line_fits_a_laptops_notebook():
+    """What JupyterLab shows of a hidden cell is its first line, on one line: longer than
+    :data:`HIDDEN_FIRST_LINE` it makes the notebook scroll sideways on a laptop with the file
+    browser open (code lines themselves wrap: jupyter-config/ sets ``lineWrap``)."""
+    long = []
+    for path in sorted((ROOT / "notebooks").glob("*.ipynb")):
+        for cell in json.loads(path.read_text(encoding="utf-8"))["cells"]:
+            if cell.get("metadata", {}).get("jupyter", {}).get("source_hidden", False):
+                first = "".join(cell["source"]).split("\n")[0]
+                if len(first) > HIDDEN_FIRST_LINE:
+                    long.append(f"{path.name}: {len(first)} characters: {first[:60]!r}…")
+    assert not long, "\n".join(long)
+
 def test_environment_is_pinned():
     """Every requirement is pinned, but railnb itself (-e .) and the folders of this repository
     that it installs as packages (./jupyter-config), which are versioned with it."""

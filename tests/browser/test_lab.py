@@ -185,6 +185,10 @@ def test_jupyterlab_opens_without_asking_about_news(readme_lab):
         f"{settings['settings']}. Is jupyter-config/ installed here (pip install -r environment.txt)?")
     # the defaults are railnb's (jupyter-config/), no user's setting made them
     assert (defaults["fetchNews"], defaults["checkForUpdates"], settings["settings"]) == ("false", False, {})
+    # and code cells wrap their long lines: a notebook never scrolls sideways on a laptop
+    tracker = _get_json(server, "/lab/api/settings/@jupyterlab/notebook-extension:tracker")
+    assert tracker["schema"]["properties"]["codeCellConfig"]["default"]["lineWrap"] is True, tracker["schema"][
+        "properties"]["codeCellConfig"]
 
     _put_json(server, _NOTIFICATION_SETTINGS, {"raw": json.dumps({"fetchNews": "none"})})
     page.reload(wait_until="domcontentloaded")
