@@ -78,7 +78,8 @@ SLOW = {
 @pytest.hookimpl(tryfirst=True)  # before -m and -k deselect: every collected test is seen
 def pytest_collection_modifyitems(config, items):
     """``browser`` on tests/browser/, ``notebooks`` on the notebooks' cells (nbval),
-    ``benchmark`` on tests/test_benchmarks*.py, ``slow`` on :data:`SLOW`.
+    ``benchmark`` on tests/test_benchmarks*.py, ``slow`` on :data:`SLOW`; and the group each
+    test runs in (:func:`_worker_group`).
 
     The entries of :data:`SLOW` that name no test of a file collected whole (a test renamed or
     removed) are kept in ``config.railnb_stale_slow``, for tests/test_repository.py.
@@ -93,12 +94,44 @@ def pytest_collection_modifyitems(config, items):
             item.add_marker(pytest.mark.browser)
         elif path.parent == TESTS and path.name.startswith("test_benchmarks"):
             item.add_marker(pytest.mark.benchmark)
+        item.add_marker(pytest.mark.xdist_group(_worker_group(item)))
         for name in (item.nodeid, item.nodeid.split("[")[0]):
             if name in SLOW:
                 item.add_marker(pytest.mark.slow)
                 found.add(name)
+    items.sort(key=_run_first)  # stable: in each group the order of collection
     whole = all("::" not in arg for arg in config.args)  # no single test asked for
     config.railnb_stale_slow = sorted(n for n in SLOW - found if whole and n.split("::")[0] in files)
+
+
+#: The browser test files that run each notebook once for all their tests of it (a module-scoped
+#: fixture per notebook): each notebook's tests are a group of their own, so that pytest-xdist
+#: shares the notebooks out among the workers instead of running the whole file on one (400 s).
+PER_NOTEBOOK = {"tests/browser/test_lab.py", "tests/browser/test_voila.py"}
+
+
+def _worker_group(item):
+    """The tests pytest-xdist runs together, on one worker, in order (``--dist loadgroup``): a
+    file's (a notebook's cells in its kernel, a module's shared fixtures built once), or in the
+    files of :data:`PER_NOTEBOOK` a notebook's."""
+    file = item.nodeid.split("::")[0]
+    callspec = getattr(item, "callspec", None)
+    if file in PER_NOTEBOOK and callspec is not None:
+        notebook = next((v for v in callspec.params.values() if str(v).endswith(".ipynb")), None)
+        if notebook is not None:
+            return f"{file}[{notebook}]"
+    return file
+
+
+#: The groups that take longest, handed out first (pytest-xdist gives each worker the next group in
+#: this order as it comes free, ``--no-loadscope-reorder``): the browser's notebooks, JupyterLab's
+#: before Voilà's, then the notebooks under nbval; the many short groups then fill in to the end.
+RUN_FIRST = ("tests/browser/test_lab.py", "tests/browser/", "notebooks/")
+
+
+def _run_first(item):
+    """Where an item's group comes in :data:`RUN_FIRST`'s order (the rest after it)."""
+    return next((k for k, prefix in enumerate(RUN_FIRST) if item.nodeid.startswith(prefix)), len(RUN_FIRST))
 
 
 def _paper_dashboards():
