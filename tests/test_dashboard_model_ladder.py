@@ -360,3 +360,17 @@ def test_notebook_09_still_figures_draw_the_physics():
     for line, r in zip(ax.lines, ripples.values()):
         np.testing.assert_array_equal(line.get_ydata(), r.contact_force / 1e3)
     assert (ax.lines[2].get_ydata() == Q / 1e3).all()
+
+
+def test_the_damper_and_the_sprung_mass_are_disabled_without_the_primary_spring(dash):
+    """c₁ and m₁ act only through k₁: at k₁ = 0 (the paper's wheel) they are disabled and say why;
+    with a spring they are live again."""
+    try:
+        dash.set(k1=0.0)
+        for name in ("c1", "m1"):
+            assert dash.controls[name].disabled and "k₁" in dash.controls[name].tooltip
+        dash.set(k1=1.0)
+        for name in ("c1", "m1"):
+            assert not dash.controls[name].disabled and dash.controls[name].tooltip == ""
+    finally:
+        dash.set(k1=0.0)

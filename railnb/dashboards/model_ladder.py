@@ -125,6 +125,10 @@ def _flights(run):
 # ------------------------------------------------------------------------------------------
 
 
+#: The tooltip of c₁ and m₁ while the primary spring k₁ is 0 (they are disabled then).
+SUSPENSION_OFF = "acts only with a primary spring: set k₁ above 0 first"
+
+
 class ModelLadderDashboard(Dashboard):
     """The paper's model, the Winkler rail and the beam on discrete sleepers, for one case.
 
@@ -190,6 +194,7 @@ class ModelLadderDashboard(Dashboard):
         self._set_beam(_ladder_runs.compute(job))  # before the figure: its first draw shows it
         self.background.key = job
         super().__init__()
+        self._show_suspension_controls()
         self.background.moved(job, (job,))  # current: the status line says so
 
     # -- the case -------------------------------------------------------------------------
@@ -313,9 +318,18 @@ class ModelLadderDashboard(Dashboard):
         await self.background.settled(timeout)
         return self.beam
 
+    def _show_suspension_controls(self):
+        """The damper c₁ and the sprung mass m₁ sit above the primary spring: while k₁ is 0 they act
+        on nothing, so they are disabled, and their tooltip says why."""
+        off = self.controls["k1"].value <= 0
+        for name in ("c1", "m1"):
+            self.controls[name].disabled = off
+            self.controls[name].tooltip = SUSPENSION_OFF if off else ""
+
     def after_update(self):
-        """After each move (under the lock): the beam model is current, or scheduled for the
-        release."""
+        """After each move (under the lock): c₁ and m₁ enabled with k₁; the beam model is current,
+        or scheduled for the release."""
+        self._show_suspension_controls()
         job = self.job()
         self.background.moved(job, (job,))
 
