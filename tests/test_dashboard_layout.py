@@ -124,7 +124,7 @@ def _pixels(canvas):
 
 def _full_draw(any_dashboard):
     """The reference: a full draw with every legend drawn afresh."""
-    any_dashboard._legend_cache.clear()
+    any_dashboard.blit.legend_cache.clear()
     any_dashboard.fig.canvas.draw()
     return _pixels(any_dashboard.fig.canvas)
 
@@ -204,7 +204,7 @@ def test_a_resize_saves_a_background_of_the_new_size():
     canvas = d.fig.canvas
     canvas.draw()
     d.fit_figure(500)
-    assert d._background[1] == tuple(d.fig.bbox.bounds)  # Agg draws at once: saved already
+    assert d.blit.background[1] == tuple(d.fig.bbox.bounds)  # Agg draws at once: saved already
     d.set(speed=d.controls["speed"].value + 1)
     assert d.redraws["blit"] == 1
     plt.close(d.fig)

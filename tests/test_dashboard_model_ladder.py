@@ -181,7 +181,7 @@ def test_frames_equal_a_full_draw_and_faint_curves_blit(dash):
         else:
             dash.set(**values)
         shown = np.asarray(canvas.buffer_rgba()).copy()
-        dash._legend_cache.clear()
+        dash.blit.legend_cache.clear()
         canvas.draw()
         np.testing.assert_array_equal(shown, np.asarray(canvas.buffer_rgba()), err_msg=str(values))
         if values == {"speed": 340.0}:  # already faint: nothing but the paper's curves moved
@@ -195,7 +195,7 @@ def test_frames_equal_a_full_draw_and_faint_curves_blit(dash):
     dash.set(sagitta=dash.controls["sagitta"].value + dash.controls["sagitta"].step)  # faint
     assert dash.redraws["blit"] == after_result["blit"] + 1, (before, after_result, dash.redraws)
     shown = np.asarray(canvas.buffer_rgba()).copy()
-    dash._legend_cache.clear()
+    dash.blit.legend_cache.clear()
     canvas.draw()
     np.testing.assert_array_equal(shown, np.asarray(canvas.buffer_rgba()))
 

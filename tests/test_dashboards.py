@@ -176,7 +176,7 @@ def test_blit_shows_exactly_what_a_full_draw_shows(any_dashboard):
 def test_an_animated_image_in_a_full_draw():
     """Whether a full draw paints an animated image is what the dashboards assume of the
     running Matplotlib (before 3.11 it did)."""
-    from railnb.dashboards._base import _drawn_although_animated
+    from railnb.dashboards._blit import _drawn_although_animated
 
     fig, ax = plt.subplots(figsize=(4.0, 3.0))
     image = ax.imshow(np.zeros((4, 4)), cmap="gray", vmin=0.0, vmax=1.0, aspect="auto")
@@ -214,7 +214,7 @@ def _moves_show_full_draws(dashboard):
             kind = "blit" if not changed else "full" if changed == len(before) else "axes"
             expected[kind] += moved
             shown = np.asarray(canvas.buffer_rgba()).copy()
-            dashboard._legend_cache.clear()
+            dashboard.blit.legend_cache.clear()
             canvas.draw()
             np.testing.assert_array_equal(shown, np.asarray(canvas.buffer_rgba()),
                                           err_msg=f"{type(dashboard).__name__}.{name} = {value}")
@@ -233,7 +233,7 @@ def test_legend_frames_are_whole(any_dashboard_to_read):
     pixels = np.asarray(canvas.buffer_rgba())
     height = pixels.shape[0]
     renderer = canvas.get_renderer()
-    for legend in dashboard._legends:
+    for legend in dashboard.blit.legends:
         box = legend.get_window_extent(renderer)
         row = height - int(round(0.5 * (box.y0 + box.y1)))  # the middle of the legend
         for x in (box.x0, box.x1):  # the left and right edges: frame grey, not background

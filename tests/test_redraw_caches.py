@@ -97,10 +97,10 @@ def test_a_savefig_is_matplotlibs_own(any_dashboard):
     d = any_dashboard
     d.fig.canvas.draw()
     ours = exported(d.fig)
-    for artist in d._animated + d._legends:  # the same figure, without railnb's blitting
+    for artist in d.blit.animated + d.blit.legends:  # the same figure, without railnb's blitting
         artist.set_animated(False)
         vars(artist).pop("draw", None)
-    d._animated, d._legends = [], []
+    d.blit.animated, d.blit.legends = [], []
     np.testing.assert_array_equal(ours, exported(d.fig))
 
 

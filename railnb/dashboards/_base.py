@@ -9,7 +9,8 @@ else, so a slider move costs a few lines, not the axes, ticks and legend. When a
 update changes axis limits (detected automatically), only the axes whose limits
 changed are drawn again, into their own part of the background (the rest of it is
 kept), and a legend is drawn again only when what lies under it changed. Where an axes
-draws is Matplotlib's ``Axes.get_tightbbox``, cached by the limits (:mod:`._extents`).
+draws is Matplotlib's ``Axes.get_tightbbox``, cached by the limits (:mod:`._extents`); that engine is
+:class:`._blit.Blitter`, one per dashboard (``Dashboard.blit``).
 :meth:`Dashboard.fit_limits` rescales an axis only when the data leave it or shrink
 well inside it, so that most moves keep the limits and blit. Tests drive it headless with
 :meth:`Dashboard.set` and read the artists back; in JupyterLab (``%matplotlib
@@ -29,30 +30,20 @@ import re
 import threading
 import time
 from contextlib import contextmanager
-from functools import cached_property, partial
+from functools import cached_property
 
 import ipywidgets as widgets
-import matplotlib
 import matplotlib.pyplot as plt
 import numpy as np
-from matplotlib.axes import Axes
-from matplotlib.image import AxesImage
-from matplotlib.transforms import Bbox
 
 from . import _frames
-from ._extents import AxesExtents
+from ._blit import Blitter
 
 __all__ = ["slider", "choice", "Memo", "Dashboard"]
 
 # The label's width is set by the dashboard's style sheet (the widest label of the
 # dashboard, measured in the browser); "initial" (its text's width) where that is missing.
 _STYLE = {"description_width": "initial"}
-
-
-def _drawn_although_animated(artist) -> bool:
-    """Whether a full draw draws ``artist`` even when it is animated: an ``AxesImage`` before
-    Matplotlib 3.11 (``Axes.draw`` kept animated images in its list)."""
-    return tuple(matplotlib.__version_info__[:2]) < (3, 11) and isinstance(artist, AxesImage)
 
 
 def _text(markup: str) -> str:
@@ -164,37 +155,15 @@ class Dashboard:
         with _figure(figsize=self.figsize) as fig:
             self.fig = fig
         self.build()
-        # Animated artists are drawn over the static background, in z-order. Legends go on
-        # top of them: drawn once per full draw with an opaque frame, their pixels are
-        # kept and pasted back after each blit (drawing their text every move would cost
-        # as much as the rest of the blit).
-        self._animated = sorted(self.animated_artists(), key=lambda artist: artist.get_zorder())
-        self._legends = []
-        if self._animated:
-            self._legends = [ax.get_legend() for ax in self.fig.axes if ax.get_legend()]
-            self._legends += list(self.fig.legends)
-        for artist in self._animated + self._legends:
-            artist.set_animated(True)
-        # Matplotlib < 3.11 draws an animated image into every full draw all the same, and so
-        # into the background: such an image draws itself only when railnb draws the animated
-        # artists, or in a savefig (which draws every artist in z-order).
-        self._drawing_animated = False
-        for artist in self._animated:
-            if _drawn_although_animated(artist):
-                artist.draw = partial(self._draw_unless_background, artist)
-        for legend in self._legends:
-            legend.get_frame().set_alpha(1.0)
-        self._legend_pixels = []
-        self._legend_cache = {}  # legend -> (its state, the pixels under it, its pixels)
-        self._background = None
-        self._extents = AxesExtents()  # where each axes draws, by its limits
-        self.fig.canvas.mpl_connect("draw_event", self._on_draw)
+        #: The blit engine (:mod:`._blit`): the artists of :meth:`animated_artists` drawn over a
+        #: saved background, the legends kept as pixels over them.
+        self.blit = Blitter(self.fig, self.animated_artists())
         self._configure_canvas()
         self._first_fit = True  # the first update fits the axes tightly, without headroom
         self.update()
         self._first_fit = False
         self.layout()
-        self._warm_extents()
+        self.blit.warm_extents()
         for control in self.controls.values():
             control.observe(self._on_change, names="value")
 
@@ -288,164 +257,11 @@ class Dashboard:
         return [(ax.get_xlim(), ax.get_ylim()) for ax in self.fig.axes]
 
     def redraw(self, full=True, axes=None):
-        """Show the updated artists: blit them over the saved background, or draw more.
-
-        ``full=False`` blits when there is a background of the current size (saved by
-        the last full draw); ``axes`` (those whose limits changed, mapped to their limits
-        before, ((x0, x1), (y0, y1))) draws only them and what overlaps them into the
-        background, then blits; otherwise ``draw_idle`` redraws the whole figure (which
-        saves a new background).
-        """
-        canvas = self.fig.canvas
-        bg = self._background
-        if bg is not None and bg[1] == self._canvas_size():
-            if not full:
-                canvas.restore_region(bg[0])
-                self._draw_animated(canvas.get_renderer())
-                for pixels in self._legend_pixels:
-                    canvas.restore_region(pixels)
-                canvas.blit(self.fig.bbox)
-                self.redraws["blit"] += 1
-                self.fig.stale = False  # all of it is shown (see _configure_canvas)
-                return
-            if axes and self._redraw_axes(axes):
-                self.redraws["axes"] += 1
-                self.fig.stale = False
-                return
-        self.redraws["full"] += 1
-        canvas.draw_idle()
-
-    def _redraw_axes(self, changed):
-        """Draw the static parts of the ``changed`` axes ({axes: limits before}) again, in
-        place; False if it can't.
-
-        Each changed axes' region (its extent before and after the change, ticks and
-        labels included) is repainted exactly as a full draw would paint it: the figure
-        patch, then every static artist that reaches into the region, in the figure's
-        order. The rest of the saved background is kept. The extents come from
-        ``get_tightbbox``, which covers every pixel an axes draws, cached by the axes'
-        limits (:meth:`_extent`). An axes with a fixed aspect (its position would
-        depend on its limits) gets a full draw instead.
-        """
-        if len(changed) == len(self.fig.axes):  # nothing to keep: a full draw is as cheap
-            return False
-        if any(ax.get_aspect() != "auto" for ax in changed):
-            return False
-        canvas = self.fig.canvas
-        renderer = canvas.get_renderer()
-        extents = {ax: self._extent(ax, (ax.get_xlim(), ax.get_ylim()), renderer) for ax in self.fig.axes}
-        before = {ax: self._extent(ax, limits, renderer) for ax, limits in changed.items()}
-        regions = []
-        for ax in changed:
-            region = Bbox.union([before[ax], extents[ax]]).padded(2.0)
-            region = Bbox.intersection(region, self.fig.bbox)
-            if region is not None:
-                regions.append(region)
-        # A neighbour reaches a region if its extent, plus 1 px of antialiasing, meets the
-        # region's pixels (its bounds rounded outwards: 1 px more).
-        reach = [region.padded(2.0) for region in regions]
-        artists = sorted(
-            (a for a in self.fig.get_children() if a is not self.fig.patch and not a.get_animated()),
-            key=lambda artist: artist.get_zorder(),
-        )
-        renderer.clear()
-        self.fig.patch.draw(renderer)
-        for artist in artists:
-            if not isinstance(artist, Axes) or any(extents[artist].overlaps(r) for r in reach):
-                artist.draw(renderer)
-        pieces = [canvas.copy_from_bbox(region) for region in regions]
-        canvas.restore_region(self._background[0])
-        for piece in pieces:
-            canvas.restore_region(piece)
-        self._finish_background(renderer)
-        canvas.blit(self.fig.bbox)
-        return True
-
-    def _warm_extents(self):
-        """Where each axes draws at the preset, computed now rather than on the first slider
-        move that redraws one axes of several (it needs the extents of all of them)."""
-        canvas = self.fig.canvas
-        if len(self.fig.axes) > 1 and self._animated and hasattr(canvas, "get_renderer"):
-            renderer = canvas.get_renderer()
-            for ax in self.fig.axes:
-                self._extent(ax, (ax.get_xlim(), ax.get_ylim()), renderer)
-
-    def _extent(self, ax, limits, renderer):
-        """Where ``ax`` draws with ``limits`` ((xlim, ylim)): its ``get_tightbbox``, cached
-        by the limits of every axes (:mod:`._extents`)."""
-        return self._extents.get(ax, limits, renderer, self._canvas_size())
-
-    def _canvas_size(self):
-        return tuple(self.fig.bbox.bounds)
-
-    def _on_draw(self, event):
-        """After a full draw: save the background, then draw the animated artists."""
-        canvas = self.fig.canvas
-        renderer = event.renderer
-        # Only the canvas's own renderer, drawing for the screen, is a valid background: not
-        # a savefig at another dpi or format, nor one at the screen's dpi (which may draw a
-        # transparent or another face colour on the canvas's own renderer).
-        own = renderer is getattr(canvas, "renderer", None) and not canvas.is_saving()
-        if not self._animated:
-            return
-        if not own:  # a savefig: Matplotlib drew the axes' animated artists, not the figure's
-            for artist in self._animated + self._legends:
-                if artist.axes is None:
-                    artist.draw(renderer)
-            return
-        self._finish_background(renderer)
-        self.fig.stale = False  # drawn, legends and animated artists included
-
-    def _finish_background(self, renderer):
-        """The canvas holds the static artists: save them as the background, put the
-        legends over it, kept as pixels; then show exactly what a blit shows: background,
-        animated artists, legend pixels pasted on top."""
-        canvas = self.fig.canvas
-        background = canvas.copy_from_bbox(self.fig.bbox)
-        self._background = (background, self._canvas_size())
-        self._legend_pixels = [self._legend_over_background(legend, renderer) for legend in self._legends]
-        canvas.restore_region(background)
-        self._draw_animated(renderer)
-        for pixels in self._legend_pixels:
-            canvas.restore_region(pixels)
-
-    def _draw_animated(self, renderer):
-        """Draw the animated artists over the background, in z-order."""
-        self._drawing_animated = True
-        try:
-            for artist in self._animated:
-                artist.draw(renderer)
-        finally:
-            self._drawing_animated = False
-
-    def _draw_unless_background(self, artist, renderer):
-        """``artist.draw`` of an animated artist that Matplotlib would draw into the background."""
-        if self._drawing_animated or self.fig.canvas.is_saving():
-            type(artist).draw(artist, renderer)
-
-    def _legend_over_background(self, legend, renderer):
-        """Draw ``legend`` on the canvas and return its pixels; reuse them when neither the
-        legend (place, texts) nor the background pixels under it changed since they were
-        drawn, for then drawing it again would give the same pixels."""
-        canvas = self.fig.canvas
-        # The frame's edge is stroked on the legend's box, half outside it: keep that half
-        # and its antialiasing too (without the margin the right edge was lost).
-        edge = legend.get_frame().get_linewidth() * self.fig.dpi / 72.0
-        box = legend.get_window_extent(renderer).padded(0.5 * edge + 1.0)
-        state = (tuple(box.bounds), legend.get_visible(), tuple(t.get_text() for t in legend.get_texts()))
-        pixels = np.asarray(canvas.buffer_rgba())
-        height, width = pixels.shape[:2]
-        x0, x1 = max(int(np.floor(box.x0)) - 2, 0), min(int(np.ceil(box.x1)) + 2, width)
-        r0, r1 = max(height - int(np.ceil(box.y1)) - 2, 0), min(height - int(np.floor(box.y0)) + 2, height)
-        under = pixels[r0:r1, x0:x1].copy()
-        cached = self._legend_cache.get(legend)
-        if cached is not None and cached[0] == state and np.array_equal(cached[1], under):
-            canvas.restore_region(cached[2])
-            return cached[2]
-        legend.draw(renderer)
-        drawn = canvas.copy_from_bbox(box)
-        self._legend_cache[legend] = (state, under, drawn)
-        return drawn
+        """Show the updated artists: blit them over the saved background, or draw more
+        (:meth:`._blit.Blitter.show`: ``full=False`` blits, ``axes`` — those whose limits changed,
+        mapped to their limits before — redraws only them, else a full draw); counted in
+        :attr:`redraws`."""
+        self.redraws[self.blit.show(full, axes)] += 1
 
     def fit_limits(self, ax, low, high, *, axis="y", pad=0.08, slack=0.3, log=False, headroom=0.3):
         """Fit an axis to the data range [low, high], with hysteresis.
@@ -480,7 +296,7 @@ class Dashboard:
     def _configure_canvas(self):
         canvas = self.fig.canvas
         # The dashboard draws its figure itself (redraw, fit_figure), and leaves it not stale
-        # once shown (redraw, _on_draw). In interactive mode (%matplotlib widget) pyplot asks
+        # once shown (redraw, Blitter.on_draw). In interactive mode (%matplotlib widget) pyplot asks
         # for a full draw of every stale figure, at once (stale_callback) and after every
         # message from the browser (post_execute); the legends drawn over each new background
         # leave their axes stale, so the figure was drawn again after every draw, forever.
@@ -536,7 +352,7 @@ class Dashboard:
             self.fig.set_size_inches((new[0] * ratio + 1e-3) / self.fig.dpi, (new[1] * ratio + 1e-3) / self.fig.dpi,
                                      forward=True)
             self.layout()
-            self._warm_extents()
+            self.blit.warm_extents()
             self.fig.canvas.draw_idle()  # a full draw, which saves the background at the new size
             return self._css_size()
 

@@ -2,7 +2,7 @@
 
 A dashboard that redraws one axes of several (its limits changed) repaints the region the
 axes covered before and covers now, ticks and labels included, and every neighbour that
-reaches into it (:meth:`railnb.dashboards._base.Dashboard._redraw_axes`). Matplotlib's
+reaches into it (:meth:`railnb.dashboards._blit.Blitter._redraw_axes`). Matplotlib's
 ``Axes.get_tightbbox`` gives that region (with the whole of the axis labels, which it cuts to
 the axes' length before Matplotlib 3.11). It lays out the axes' ticks and labels each time,
 so :class:`AxesExtents` keeps it by the axes' limits, its place (the canvas size, its

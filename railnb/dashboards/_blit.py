@@ -1,0 +1,237 @@
+"""The blit engine of the dashboards: Matplotlib's ``BlitManager``, with railnb's two extras.
+
+As in Matplotlib's blitting tutorial (*Faster rendering by using blitting*), the artists that
+change on a move are *animated*: a full draw paints everything else, and :meth:`Blitter.on_draw`
+saves that as the background; a move restores the background, draws the animated artists over
+it and blits (:meth:`Blitter.show`). railnb adds:
+
+- **axes redrawn in place.** When an update changes some axes' limits, only those axes, and
+  whatever reaches into their region, are painted again into the saved background; the rest of
+  it is kept (:meth:`Blitter._redraw_axes`). Where an axes draws is its ``get_tightbbox``,
+  cached by the limits (:mod:`._extents`).
+- **legends kept as pixels.** Legends are drawn once per background with an opaque frame, and
+  their pixels pasted back over each blit (drawing their text every move would cost as much as
+  the rest of the blit); a legend is drawn again only when it or what lies under it changed.
+
+A :class:`~railnb.dashboards._base.Dashboard` owns one (``Dashboard.blit``) and counts how each
+move was shown. What each extra saves in the browser: ``benchmarks/README.md``.
+"""
+
+from __future__ import annotations
+
+from functools import partial
+
+import matplotlib
+import numpy as np
+from matplotlib.axes import Axes
+from matplotlib.image import AxesImage
+from matplotlib.transforms import Bbox
+
+from ._extents import AxesExtents
+
+__all__ = ["Blitter"]
+
+
+def _drawn_although_animated(artist) -> bool:
+    """Whether a full draw draws ``artist`` even when it is animated: an ``AxesImage`` before
+    Matplotlib 3.11 (``Axes.draw`` kept animated images in its list)."""
+    return tuple(matplotlib.__version_info__[:2]) < (3, 11) and isinstance(artist, AxesImage)
+
+
+class Blitter:
+    """Blit ``animated`` (the artists a dashboard's update changes) of ``fig`` over a saved
+    background; legends kept as pixels over them.
+
+    Parameters
+    ----------
+    fig : matplotlib.figure.Figure
+    animated : iterable of matplotlib.artist.Artist
+        Drawn over the background, in z-order; none: every move is a full draw.
+    """
+
+    def __init__(self, fig, animated):
+        self.fig = fig
+        self.animated = sorted(animated, key=lambda artist: artist.get_zorder())
+        self.legends = []
+        if self.animated:
+            self.legends = [ax.get_legend() for ax in fig.axes if ax.get_legend()]
+            self.legends += list(fig.legends)
+        for artist in self.animated + self.legends:
+            artist.set_animated(True)
+        # Matplotlib < 3.11 draws an animated image into every full draw all the same, and so
+        # into the background: such an image draws itself only when the animated artists are
+        # drawn, or in a savefig (which draws every artist in z-order).
+        self._drawing = False
+        for artist in self.animated:
+            if _drawn_although_animated(artist):
+                artist.draw = partial(self._draw_unless_background, artist)
+        for legend in self.legends:
+            legend.get_frame().set_alpha(1.0)
+        #: (the background's pixels, the canvas size they were saved at), or None.
+        self.background = None
+        #: The legends' pixels over the present background, pasted back after each blit.
+        self.legend_pixels = []
+        #: legend -> (its state, the pixels under it, its pixels)
+        self.legend_cache = {}
+        #: Where each axes draws, by its limits.
+        self.extents = AxesExtents()
+        fig.canvas.mpl_connect("draw_event", self.on_draw)
+
+    def show(self, full=True, axes=None):
+        """Show the updated artists: blit them over the saved background, or draw more; returns
+        how: "blit", "axes" or "full".
+
+        ``full=False`` blits when there is a background of the current size (saved by
+        the last full draw); ``axes`` (those whose limits changed, mapped to their limits
+        before, ((x0, x1), (y0, y1))) draws only them and what overlaps them into the
+        background, then blits; otherwise ``draw_idle`` redraws the whole figure (which
+        saves a new background).
+        """
+        canvas = self.fig.canvas
+        bg = self.background
+        if bg is not None and bg[1] == self._canvas_size():
+            if not full:
+                canvas.restore_region(bg[0])
+                self._draw_animated(canvas.get_renderer())
+                for pixels in self.legend_pixels:
+                    canvas.restore_region(pixels)
+                canvas.blit(self.fig.bbox)
+                self.fig.stale = False  # all of it is shown (the dashboard's _configure_canvas)
+                return "blit"
+            if axes and self._redraw_axes(axes):
+                self.fig.stale = False
+                return "axes"
+        canvas.draw_idle()
+        return "full"
+
+    def _redraw_axes(self, changed):
+        """Draw the static parts of the ``changed`` axes ({axes: limits before}) again, in
+        place; False if it can't.
+
+        Each changed axes' region (its extent before and after the change, ticks and
+        labels included) is repainted exactly as a full draw would paint it: the figure
+        patch, then every static artist that reaches into the region, in the figure's
+        order. The rest of the saved background is kept. The extents come from
+        ``get_tightbbox``, which covers every pixel an axes draws, cached by the axes'
+        limits (:meth:`_extent`). An axes with a fixed aspect (its position would
+        depend on its limits) gets a full draw instead.
+        """
+        if len(changed) == len(self.fig.axes):  # nothing to keep: a full draw is as cheap
+            return False
+        if any(ax.get_aspect() != "auto" for ax in changed):
+            return False
+        canvas = self.fig.canvas
+        renderer = canvas.get_renderer()
+        extents = {ax: self._extent(ax, (ax.get_xlim(), ax.get_ylim()), renderer) for ax in self.fig.axes}
+        before = {ax: self._extent(ax, limits, renderer) for ax, limits in changed.items()}
+        regions = []
+        for ax in changed:
+            region = Bbox.union([before[ax], extents[ax]]).padded(2.0)
+            region = Bbox.intersection(region, self.fig.bbox)
+            if region is not None:
+                regions.append(region)
+        # A neighbour reaches a region if its extent, plus 1 px of antialiasing, meets the
+        # region's pixels (its bounds rounded outwards: 1 px more).
+        reach = [region.padded(2.0) for region in regions]
+        artists = sorted(
+            (a for a in self.fig.get_children() if a is not self.fig.patch and not a.get_animated()),
+            key=lambda artist: artist.get_zorder(),
+        )
+        renderer.clear()
+        self.fig.patch.draw(renderer)
+        for artist in artists:
+            if not isinstance(artist, Axes) or any(extents[artist].overlaps(r) for r in reach):
+                artist.draw(renderer)
+        pieces = [canvas.copy_from_bbox(region) for region in regions]
+        canvas.restore_region(self.background[0])
+        for piece in pieces:
+            canvas.restore_region(piece)
+        self._finish_background(renderer)
+        canvas.blit(self.fig.bbox)
+        return True
+
+    def warm_extents(self):
+        """Where each axes draws at the preset, computed now rather than on the first slider
+        move that redraws one axes of several (it needs the extents of all of them)."""
+        canvas = self.fig.canvas
+        if len(self.fig.axes) > 1 and self.animated and hasattr(canvas, "get_renderer"):
+            renderer = canvas.get_renderer()
+            for ax in self.fig.axes:
+                self._extent(ax, (ax.get_xlim(), ax.get_ylim()), renderer)
+
+    def _extent(self, ax, limits, renderer):
+        """Where ``ax`` draws with ``limits`` ((xlim, ylim)): its ``get_tightbbox``, cached
+        by the limits of every axes (:mod:`._extents`)."""
+        return self.extents.get(ax, limits, renderer, self._canvas_size())
+
+    def _canvas_size(self):
+        return tuple(self.fig.bbox.bounds)
+
+    def on_draw(self, event):
+        """After a full draw: save the background, then draw the animated artists."""
+        canvas = self.fig.canvas
+        renderer = event.renderer
+        # Only the canvas's own renderer, drawing for the screen, is a valid background: not
+        # a savefig at another dpi or format, nor one at the screen's dpi (which may draw a
+        # transparent or another face colour on the canvas's own renderer).
+        own = renderer is getattr(canvas, "renderer", None) and not canvas.is_saving()
+        if not self.animated:
+            return
+        if not own:  # a savefig: Matplotlib drew the axes' animated artists, not the figure's
+            for artist in self.animated + self.legends:
+                if artist.axes is None:
+                    artist.draw(renderer)
+            return
+        self._finish_background(renderer)
+        self.fig.stale = False  # drawn, legends and animated artists included
+
+    def _finish_background(self, renderer):
+        """The canvas holds the static artists: save them as the background, put the
+        legends over it, kept as pixels; then show exactly what a blit shows: background,
+        animated artists, legend pixels pasted on top."""
+        canvas = self.fig.canvas
+        background = canvas.copy_from_bbox(self.fig.bbox)
+        self.background = (background, self._canvas_size())
+        self.legend_pixels = [self._legend_over_background(legend, renderer) for legend in self.legends]
+        canvas.restore_region(background)
+        self._draw_animated(renderer)
+        for pixels in self.legend_pixels:
+            canvas.restore_region(pixels)
+
+    def _draw_animated(self, renderer):
+        """Draw the animated artists over the background, in z-order."""
+        self._drawing = True
+        try:
+            for artist in self.animated:
+                artist.draw(renderer)
+        finally:
+            self._drawing = False
+
+    def _draw_unless_background(self, artist, renderer):
+        """``artist.draw`` of an animated artist that Matplotlib would draw into the background."""
+        if self._drawing or self.fig.canvas.is_saving():
+            type(artist).draw(artist, renderer)
+
+    def _legend_over_background(self, legend, renderer):
+        """Draw ``legend`` on the canvas and return its pixels; reuse them when neither the
+        legend (place, texts) nor the background pixels under it changed since they were
+        drawn, for then drawing it again would give the same pixels."""
+        canvas = self.fig.canvas
+        # The frame's edge is stroked on the legend's box, half outside it: keep that half
+        # and its antialiasing too (without the margin the right edge was lost).
+        edge = legend.get_frame().get_linewidth() * self.fig.dpi / 72.0
+        box = legend.get_window_extent(renderer).padded(0.5 * edge + 1.0)
+        state = (tuple(box.bounds), legend.get_visible(), tuple(t.get_text() for t in legend.get_texts()))
+        pixels = np.asarray(canvas.buffer_rgba())
+        height, width = pixels.shape[:2]
+        x0, x1 = max(int(np.floor(box.x0)) - 2, 0), min(int(np.ceil(box.x1)) + 2, width)
+        r0, r1 = max(height - int(np.ceil(box.y1)) - 2, 0), min(height - int(np.floor(box.y0)) + 2, height)
+        under = pixels[r0:r1, x0:x1].copy()
+        cached = self.legend_cache.get(legend)
+        if cached is not None and cached[0] == state and np.array_equal(cached[1], under):
+            canvas.restore_region(cached[2])
+            return cached[2]
+        legend.draw(renderer)
+        drawn = canvas.copy_from_bbox(box)
+        self.legend_cache[legend] = (state, under, drawn)
+        return drawn
