@@ -13,11 +13,12 @@ This module imports no plotting or widget library: a worker starts in about the 
 from __future__ import annotations
 
 import dataclasses
+import html
 from typing import NamedTuple
 
 from .. import assessment, presets
 
-__all__ = ["Verdict", "verdict", "defect_verdict"]
+__all__ = ["Verdict", "verdict", "defect_verdict", "ShowsVerdict"]
 
 
 class Verdict(NamedTuple):
@@ -52,3 +53,33 @@ def defect_verdict(case, vehicle, wavelength, sagitta, speed, options, speed_ran
     a = assessment.assess(wavelength, sagitta, speed, case, vehicle, **options)
     allowed = assessment.allowable_speed(wavelength, sagitta, case, vehicle, speed_range=speed_range, **options)
     return Verdict(dataclasses.replace(a, request={}), allowed)
+
+
+class ShowsVerdict:
+    """What a dashboard with a slow verdict (its :class:`~._background.Background` computing a
+    :class:`Verdict`) does when one arrives, and how its status line reads: the acceptability
+    and screening dashboards'. The dashboard sets :attr:`VERDICT_STATUS` and ``status_line``."""
+
+    #: The status line for each state of the background ("current", "waiting", "computing",
+    #: "stale"); "current" is formatted with ``seconds``, the time the verdict took.
+    VERDICT_STATUS: dict = {}
+
+    def _accept_verdict(self, key, result, seconds):
+        """A verdict arrived for the settings ``key``: show it (under the lock: it draws)."""
+        with self.lock:
+            self.verdict = result if isinstance(result, Verdict) else None
+            self.verdict_error = "" if isinstance(result, Verdict) else f"{type(result).__name__}: {result}"
+            self.verdict_seconds = seconds
+            before = self._limits()
+            self.update()
+            self._redraw_changed(before)
+
+    def _show_status(self, state):
+        error = getattr(self, "verdict_error", "")
+        if state == "current" and error:
+            text = f"⚠ the verdict's slow part failed: {error}"
+        else:
+            text = self.VERDICT_STATUS[state].format(seconds=getattr(self, "verdict_seconds", 0.0))
+        colour = "#1a7f37" if state == "current" and not error else "#8a6d00"
+        self.verdict_state = state
+        self.status_line.value = f'<div style="color:{colour};font-weight:bold">{html.escape(text)}</div>'

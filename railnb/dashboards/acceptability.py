@@ -42,7 +42,7 @@ from ._background import Background
 from ._base import Dashboard, choice, slider
 from ._controls import fmt
 from ._frontend import Download
-from ._verdicts import Verdict, verdict
+from ._verdicts import ShowsVerdict, Verdict, verdict
 
 __all__ = ["AcceptabilityDashboard", "CHART_SPEEDS_KMH", "CHART_WAVELENGTH", "CHART_SAGITTA_MM",
            "SPEED_RANGE_KMH", "FRA_CHOICES", "JOINT_CHOICES", "RAIL_CHOICES", "TRAFFIC_CHOICES"]
@@ -74,7 +74,7 @@ def _case(choices):
     return presets.build_case(**dict(choices))
 
 
-class AcceptabilityDashboard(Dashboard):
+class AcceptabilityDashboard(ShowsVerdict, Dashboard):
     """The allowable-defect chart and the verdict on the chosen defect, for a track and vehicle of presets.
 
     Parameters
@@ -91,6 +91,13 @@ class AcceptabilityDashboard(Dashboard):
     """
 
     title = "Is this defect acceptable? — the allowable sagitta and every criterion"
+    VERDICT_STATUS = {
+        "current": "✓ verdict up to date (the model that holds, the allowable speed): computed in {seconds:.2f} s",
+        "waiting": "… the beam model's verdict and the allowable speed: waiting for the sliders to rest",
+        "computing": "⏳ computing the beam model's verdict and the allowable speed… (the chart follows live)",
+        "stale": "the beam model's verdict and the allowable speed are out of date (no event loop schedules them "
+                 "here: call compute_verdict())",
+    }
     figsize = (9.8, 5.2)
     export_name = "acceptability"
 
@@ -390,32 +397,6 @@ class AcceptabilityDashboard(Dashboard):
         style = "font-size:90%" + (";opacity:0.55" if self.provisional else "")
         return (f"<div style='{style}'>{head}{report.verdict_table_html(a, compact=True)}"
                 f"<ul style='margin:0.3em 0;color:#444'>{notes}</ul></div>")
-
-    # -- the slow part of the verdict -------------------------------------------------------
-    def _accept_verdict(self, key, result, seconds):
-        """A verdict arrived for the settings ``key``: show it (under the lock: it draws)."""
-        with self.lock:
-            self.verdict = result if isinstance(result, Verdict) else None
-            self.verdict_error = "" if isinstance(result, Verdict) else f"{type(result).__name__}: {result}"
-            self.verdict_seconds = seconds
-            before = self._limits()
-            self.update()
-            self._redraw_changed(before)
-
-    def _show_status(self, state):
-        error = getattr(self, "verdict_error", "")
-        text = {
-            "current": (f"⚠ the verdict's slow part failed: {error}" if error else
-                        f"✓ verdict up to date (the model that holds, the allowable speed): computed in "
-                        f"{getattr(self, 'verdict_seconds', 0.0):.2f} s"),
-            "waiting": "… the beam model's verdict and the allowable speed: waiting for the sliders to rest",
-            "computing": "⏳ computing the beam model's verdict and the allowable speed… (the chart follows live)",
-            "stale": "the beam model's verdict and the allowable speed are out of date (no event loop schedules them "
-                     "here: call compute_verdict())",
-        }[state]
-        colour = "#1a7f37" if state == "current" and not error else "#8a6d00"
-        self.verdict_state = state
-        self.status_line.value = f'<div style="color:{colour};font-weight:bold">{html.escape(text)}</div>'
 
     # -- interaction ----------------------------------------------------------------------
     def on_click(self, event):

@@ -37,7 +37,7 @@ from ._background import Background
 from ._base import Dashboard, Memo, choice, slider
 from ._controls import fmt
 from ._frontend import Download
-from ._verdicts import Verdict, defect_verdict
+from ._verdicts import ShowsVerdict, Verdict, defect_verdict
 
 __all__ = ["ScreeningDashboard", "SPEED_RANGE_KMH", "EXACT_FROM", "OVERVIEW_BINS", "UTILISATION_RANGE",
            "HOTSPOT_ROWS"]
@@ -71,7 +71,7 @@ def _decimated(x, y, lo, hi):
     return np.repeat(centre, 2), np.column_stack([low, high]).ravel(), False
 
 
-class ScreeningDashboard(Dashboard):
+class ScreeningDashboard(ShowsVerdict, Dashboard):
     """The screening of a recording, re-ranked at any line speed, and the verdict on one of its defects.
 
     Parameters
@@ -87,6 +87,14 @@ class ScreeningDashboard(Dashboard):
     """
 
     title = "Screen a recording — every isolated dip found, fitted, loaded, judged and ranked"
+    VERDICT_STATUS = {
+        "current": "✓ the chosen defect's verdict is up to date (the model that holds, the allowable speed): "
+                   "computed in {seconds:.2f} s",
+        "waiting": "… the chosen defect's beam-model verdict and allowable speed: waiting for the sliders to rest",
+        "computing": "⏳ computing the chosen defect's full verdict… (the line follows live)",
+        "stale": "the chosen defect's allowable speed is out of date (no event loop schedules it here: call "
+                 "compute_verdict())",
+    }
     figsize = (10.0, 6.6)
     export_name = "screening"
 
@@ -413,31 +421,6 @@ class ScreeningDashboard(Dashboard):
         style = "font-size:90%" + (";opacity:0.55" if self.provisional else "")
         return (f"<div style='{style}'><p style='margin:0.2em 0'>{where}</p>{head}"
                 f"{report.verdict_table_html(a, compact=True)}</div>")
-
-    # -- the slow part of the verdict -------------------------------------------------------
-    def _accept_verdict(self, key, result, seconds):
-        with self.lock:
-            self.verdict = result if isinstance(result, Verdict) else None
-            self.verdict_error = "" if isinstance(result, Verdict) else f"{type(result).__name__}: {result}"
-            self.verdict_seconds = seconds
-            before = self._limits()
-            self.update()
-            self._redraw_changed(before)
-
-    def _show_status(self, state):
-        error = getattr(self, "verdict_error", "")
-        text = {
-            "current": (f"⚠ the verdict's slow part failed: {error}" if error else
-                        f"✓ the chosen defect's verdict is up to date (the model that holds, the allowable speed): "
-                        f"computed in {getattr(self, 'verdict_seconds', 0.0):.2f} s"),
-            "waiting": "… the chosen defect's beam-model verdict and allowable speed: waiting for the sliders to rest",
-            "computing": "⏳ computing the chosen defect's full verdict… (the line follows live)",
-            "stale": "the chosen defect's allowable speed is out of date (no event loop schedules it here: call "
-                     "compute_verdict())",
-        }[state]
-        colour = "#1a7f37" if state == "current" and not error else "#8a6d00"
-        self.verdict_state = state
-        self.status_line.value = f'<div style="color:{colour};font-weight:bold">{html.escape(text)}</div>'
 
     # -- interaction ----------------------------------------------------------------------
     def on_click(self, event):
