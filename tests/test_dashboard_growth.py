@@ -1,7 +1,5 @@
 """The growth dashboard (notebook 12): each defect's forecast date coloured on the line, its history, the speed."""
 
-import importlib.util
-from pathlib import Path
 
 import matplotlib.pyplot as plt
 import numpy as np
@@ -10,14 +8,11 @@ import pytest
 
 pytest.importorskip("pandas")
 
+from scripts import recordings  # noqa: E402  (what wrote the shipped files)
 from railnb.recording import shipped  # noqa: E402
 from railnb import recording, units  # noqa: E402
 from railnb.dashboards import growth as dash  # noqa: E402
 
-ROOT = Path(__file__).resolve().parents[1]
-_spec = importlib.util.spec_from_file_location("railnb_scripts_recordings", ROOT / "scripts" / "recordings.py")
-recordings = importlib.util.module_from_spec(_spec)
-_spec.loader.exec_module(recordings)
 
 
 @pytest.fixture(scope="module")

@@ -1,8 +1,6 @@
 """The shipped growth runs (four recordings of one 6 km line over two years): what scripts/recordings.py writes, and
 what a comparison of their screenings recovers of the dips planted in them."""
 
-import importlib.util
-from pathlib import Path
 
 import numpy as np
 import pandas as pd
@@ -10,13 +8,10 @@ import pytest
 
 pytest.importorskip("pandas")
 
+from scripts import recordings  # noqa: E402  (what wrote the shipped files)
 from railnb import assessment, recording  # noqa: E402
 from railnb.recording import shipped as answer_key  # noqa: E402
 
-ROOT = Path(__file__).resolve().parents[1]
-_spec = importlib.util.spec_from_file_location("railnb_scripts_recordings", ROOT / "scripts" / "recordings.py")
-recordings = importlib.util.module_from_spec(_spec)
-_spec.loader.exec_module(recordings)
 
 LINE_SPEED = 160.0 / 3.6
 LINE_CLASS = 6

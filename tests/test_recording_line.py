@@ -1,21 +1,16 @@
 """The shipped 20 km recording (notebook 11's line): what scripts/recordings.py writes, and what a screening of
 it finds."""
 
-import importlib.util
-from pathlib import Path
 
 import numpy as np
 import pytest
 
 pytest.importorskip("pandas")
 
+from scripts import recordings  # noqa: E402  (what wrote the shipped files)
 from railnb import assessment, recording  # noqa: E402
 from railnb.recording import shipped as answer_key  # noqa: E402
 
-ROOT = Path(__file__).resolve().parents[1]
-_spec = importlib.util.spec_from_file_location("railnb_scripts_recordings", ROOT / "scripts" / "recordings.py")
-recordings = importlib.util.module_from_spec(_spec)
-_spec.loader.exec_module(recordings)
 
 LINE_SPEED = 160.0 / 3.6
 LINE_CLASS = 6
