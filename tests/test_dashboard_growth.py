@@ -1,6 +1,5 @@
 """The growth dashboard (notebook 12): each defect's forecast date coloured on the line, its history, the speed."""
 
-
 import matplotlib.pyplot as plt
 import numpy as np
 import pandas as pd
@@ -8,11 +7,10 @@ import pytest
 
 pytest.importorskip("pandas")
 
-from scripts import recordings  # noqa: E402  (what wrote the shipped files)
 from railnb.recording import shipped  # noqa: E402
 from railnb import recording, units  # noqa: E402
 from railnb.dashboards import growth as dash  # noqa: E402
-
+from scripts import recordings  # noqa: E402  (what wrote the shipped files)
 
 
 @pytest.fixture(scope="module")

@@ -1,16 +1,15 @@
 """The shipped growth runs (four recordings of one 6 km line over two years): what scripts/recordings.py writes, and
 what a comparison of their screenings recovers of the dips planted in them."""
 
-
 import numpy as np
 import pandas as pd
 import pytest
 
 pytest.importorskip("pandas")
 
-from scripts import recordings  # noqa: E402  (what wrote the shipped files)
 from railnb import assessment, recording  # noqa: E402
 from railnb.recording import shipped as answer_key  # noqa: E402
+from scripts import recordings  # noqa: E402  (what wrote the shipped files)
 
 
 LINE_SPEED = 160.0 / 3.6

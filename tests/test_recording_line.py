@@ -1,15 +1,14 @@
 """The shipped 20 km recording (notebook 11's line): what scripts/recordings.py writes, and what a screening of
 it finds."""
 
-
 import numpy as np
 import pytest
 
 pytest.importorskip("pandas")
 
-from scripts import recordings  # noqa: E402  (what wrote the shipped files)
 from railnb import assessment, recording  # noqa: E402
 from railnb.recording import shipped as answer_key  # noqa: E402
+from scripts import recordings  # noqa: E402  (what wrote the shipped files)
 
 
 LINE_SPEED = 160.0 / 3.6
