@@ -312,11 +312,7 @@ NOR's maintenance limit", not "needs no maintenance".</p>
 {esc(scipy.__version__)}. SI inside; shown in kN, mm, km/h. Symbols as in railnb's railnb/data/glossary.md.</p>
 </body></html>
 """
-    if path is not None:
-        path = Path(path)
-        path.parent.mkdir(parents=True, exist_ok=True)
-        path.write_text(page, encoding="utf-8")
-    return page
+    return _written(page, path)
 
 
 def _hotspot_rows(defects, rows):
@@ -435,6 +431,11 @@ turn); "assess": railnb.assessment.assess (near a limit, failing, or where the b
 {esc(scipy.__version__)}. SI inside; shown in kN, mm, km/h.</p>
 </body></html>
 """
+    return _written(page, path)
+
+
+def _written(page, path):
+    """``page``, written to ``path`` first (its folder made) unless ``path`` is None."""
     if path is not None:
         path = Path(path)
         path.parent.mkdir(parents=True, exist_ok=True)
