@@ -39,7 +39,7 @@ import numpy as np
 from . import _frames
 from ._blit import Blitter
 
-__all__ = ["slider", "choice", "Memo", "Dashboard"]
+__all__ = ["slider", "choice", "picked", "Memo", "Dashboard"]
 
 # The label's width is set by the dashboard's style sheet (the widest label of the
 # dashboard, measured in the browser); "initial" (its text's width) where that is missing.
@@ -87,6 +87,18 @@ def choice(description, options, value=None, *, tooltip=""):
     kwargs = {} if value is None else {"value": value}
     return widgets.Dropdown(options=options, description=description, style=dict(_STYLE),
                             tooltip=tooltip, **kwargs)
+
+
+def picked(event, ax, x, y, within=12.0):
+    """The index of the point (``x[i]``, ``y[i]``, in ``ax``'s data) nearest a plain click on ``ax``
+    (left button, no zoom or pan active), if it lies within ``within`` pixels of it; else None."""
+    mode = getattr(getattr(event.canvas, "toolbar", None), "mode", "")
+    if event.inaxes is not ax or event.xdata is None or mode or event.button != 1:
+        return None
+    pixels = ax.transData.transform(np.column_stack([x, y]))
+    d = np.hypot(pixels[:, 0] - event.x, pixels[:, 1] - event.y)
+    i = int(np.argmin(d))
+    return i if d[i] <= within else None
 
 
 class Memo:

@@ -29,7 +29,7 @@ import pandas as pd
 
 from .. import units
 from ..recording import Comparison, Screening, compare
-from ._base import Dashboard, Memo, choice, slider
+from ._base import Dashboard, Memo, choice, picked, slider
 from ._frontend import Download
 
 __all__ = ["GrowthDashboard", "SPEED_STEP_KMH", "YEARS_RANGE", "LIST_ROWS"]
@@ -255,13 +255,8 @@ class GrowthDashboard(Dashboard):
     # -- interaction --------------------------------------------------------------------------
     def on_click(self, event):
         """A click on the line (left button, no zoom or pan active) chooses the nearest defect within 12 px."""
-        mode = getattr(getattr(event.canvas, "toolbar", None), "mode", "")
-        if event.inaxes is not self.ax_line or event.xdata is None or mode or event.button != 1:
-            return
-        pixels = self.ax_line.transData.transform(np.column_stack([self.km, self.depth]))
-        d = np.hypot(pixels[:, 0] - event.x, pixels[:, 1] - event.y)
-        i = int(np.argmin(d))
-        if d[i] <= 12.0:
+        i = picked(event, self.ax_line, self.km, self.depth)
+        if i is not None:
             self.set(defect=self.comparison.defects.index[i])
 
     def maintenance_csv(self) -> bytes:

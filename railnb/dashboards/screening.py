@@ -34,7 +34,7 @@ import numpy as np
 from .. import assessment, defect, limits, ranking, report, units
 from ..recording import Recording, Screening, default_threshold, dip_view, searched_measurement, searched_signal
 from ._background import Background
-from ._base import Dashboard, Memo, choice, slider
+from ._base import Dashboard, Memo, choice, picked, slider
 from ._controls import fmt
 from ._frontend import Download
 from ._verdicts import ShowsVerdict, Verdict, defect_verdict
@@ -425,13 +425,8 @@ class ScreeningDashboard(ShowsVerdict, Dashboard):
     # -- interaction ----------------------------------------------------------------------
     def on_click(self, event):
         """A click on the line (left button, no zoom or pan active) chooses the nearest defect within 12 px."""
-        mode = getattr(getattr(event.canvas, "toolbar", None), "mode", "")
-        if event.inaxes is not self.ax_line or event.xdata is None or mode or event.button != 1:
-            return
-        pixels = self.ax_line.transData.transform(np.column_stack([self.km, units.m_to_mm(self.peak)]))
-        d = np.hypot(pixels[:, 0] - event.x, pixels[:, 1] - event.y)
-        i = int(np.argmin(d))
-        if d[i] <= 12.0:
+        i = picked(event, self.ax_line, self.km, units.m_to_mm(self.peak))
+        if i is not None:
             self.set(defect=self.table.index[i])
 
     def screening_at_speed(self):
