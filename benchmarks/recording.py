@@ -36,10 +36,10 @@ from __future__ import annotations
 
 import argparse
 import collections
-import os
 import tempfile
 import time
 import tracemalloc
+from contextlib import contextmanager
 from pathlib import Path
 
 import numpy as np
@@ -72,13 +72,12 @@ def write_files(rec, folder):
     return plain, export
 
 
-def stages(rec):
-    """find_defects once with the time of each of its stages summed, [s]."""
-    from railnb.recording import find_defects, measuring
-
+@contextmanager
+def timed_stages(module, names):
+    """Within it, each of ``module``'s functions ``names`` is timed: the Counters yielded sum its
+    seconds and its calls."""
     spent, calls = collections.Counter(), collections.Counter()
-    names = ("searched_signal", "_groups", "_locate", "_fit_located", "_polish", "_one_per_dip")
-    saved = {name: getattr(measuring, name) for name in names}
+    saved = {name: getattr(module, name) for name in names}
 
     def timed(name, f):
         def g(*args, **kwargs):
@@ -92,13 +91,22 @@ def stages(rec):
 
     try:
         for name, f in saved.items():
-            setattr(measuring, name, timed(name, f))
+            setattr(module, name, timed(name, f))
+        yield spent, calls
+    finally:
+        for name, f in saved.items():
+            setattr(module, name, f)
+
+
+def stages(rec):
+    """find_defects once with the time of each of its stages summed, [s]."""
+    from railnb.recording import find_defects, measuring
+
+    names = ("searched_signal", "_groups", "_locate", "_fit_located", "_polish", "_one_per_dip")
+    with timed_stages(measuring, names) as (spent, calls):
         start = time.perf_counter()
         table = find_defects(rec, THRESHOLD)
         total = time.perf_counter() - start
-    finally:
-        for name, f in saved.items():
-            setattr(measuring, name, f)
     return total, dict(spent), dict(calls), len(table)
 
 
@@ -115,27 +123,11 @@ def screen_stages(rec, threshold=None):
     """screen once, split into finding, judging and the sections [s], and what it found."""
     from railnb.recording import screening
 
-    spent = {}
-    saved = {name: getattr(screening, name) for name in ("_find", "_judge", "_sections")}
-
-    def timed(name, f):
-        def g(*args, **kwargs):
-            start = time.perf_counter()
-            try:
-                return f(*args, **kwargs)
-            finally:
-                spent[name] = spent.get(name, 0.0) + time.perf_counter() - start
-        return g
-
-    try:
-        for name, f in saved.items():
-            setattr(screening, name, timed(name, f))
+    with timed_stages(screening, ("_find", "_judge", "_sections")) as (spent, _):
         start = time.perf_counter()
         s = screening.screen(rec, SPEED, track_class=TRACK_CLASS, threshold=threshold)
         total = time.perf_counter() - start
-    finally:
-        for name, f in saved.items():
-            setattr(screening, name, f)
+    spent = dict(spent)
     return {"total": total, "stages": spent, "defects": len(s.defects), "by_assess": int(s.defects["exact"].sum()),
             "unexplained": len(s.unexplained), "threshold": s.threshold}
 
