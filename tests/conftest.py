@@ -119,7 +119,10 @@ def _worker_group(item):
     if file in PER_NOTEBOOK and callspec is not None:
         notebook = next((v for v in callspec.params.values() if str(v).endswith(".ipynb")), None)
         if notebook is not None:
-            return f"{file}[{notebook}]"
+            # No "]" in a group's name: pytest-xdist reads a name after the last "]" of the
+            # test's id only, and would make each test a group of its own (the notebook then
+            # opened and run again for every test of it that came after another notebook's).
+            return f"{file}::{notebook}"
     return file
 
 

@@ -155,3 +155,23 @@ def test_every_slow_test_listed_in_conftest_exists(request):
     leaves them out); a test renamed or removed must leave the list too."""
     stale = getattr(request.config, "railnb_stale_slow", [])
     assert not stale, f"tests/conftest.py SLOW names no test: {stale}"
+
+
+def test_each_notebooks_browser_tests_are_one_group_to_pytest_xdist(request):
+    """pytest-xdist (``--dist loadgroup``) reads a group's name back from ``<test id>@<name>``
+    and ignores it when a "]" follows the "@": each test then ran on its own, and a notebook
+    was opened and run again for each of its tests that followed another notebook's. Every
+    test collected here, and a browser test of a notebook, must come back as its group."""
+    from types import SimpleNamespace
+
+    from conftest import _worker_group
+    from xdist.scheduler.loadgroup import LoadGroupScheduling
+
+    split = LoadGroupScheduling._split_scope
+    lab_test = SimpleNamespace(nodeid="tests/browser/test_lab.py::test_notebook_in_jupyterlab[01_static_load.ipynb]",
+                               callspec=SimpleNamespace(params={"lab_notebook": "01_static_load.ipynb"}))
+    items = [lab_test, *request.session.items]
+    for item in items:
+        group = _worker_group(item)
+        assert split(None, f"{item.nodeid}@{group}") == group, (item.nodeid, group)
+    assert _worker_group(lab_test) == "tests/browser/test_lab.py::01_static_load.ipynb"
