@@ -41,6 +41,9 @@ __all__ = [
     "notebook_code",
     "builds_widgets",
     "open_notebook",
+    "open_lab",
+    "open_from_path",
+    "close_notebook",
     "run_all_cells",
 ]
 
@@ -369,6 +372,45 @@ def open_notebook(page, server: Server, name: str) -> None:
     page.wait_for_selector(".jp-NotebookPanel .jp-Notebook", timeout=KERNEL_TIMEOUT)
     page.wait_for_function(_KERNEL_IDLE_JS, timeout=KERNEL_TIMEOUT, polling=200)
     show_file_browser(page, False)
+
+
+def open_lab(page, server: Server) -> None:
+    """Open JupyterLab itself (no document), its layout reset; wait until its menus are there."""
+    page.goto(server.url("/lab", reset=""), wait_until="domcontentloaded")
+    page.locator(".lm-MenuBar-item", has=page.locator(".lm-MenuBar-itemLabel", has_text="File")).first.wait_for(
+        timeout=KERNEL_TIMEOUT)
+
+
+def _menu(page, menu: str, item: str) -> None:
+    """Click ``menu`` ▸ ``item`` in the menu bar, as a person would."""
+    page.locator(".lm-MenuBar-item", has=page.locator(".lm-MenuBar-itemLabel", has_text=menu)).first.click()
+    page.locator(".lm-Menu .lm-Menu-item", has=page.locator(f".lm-Menu-itemLabel:text-is('{item}')")).first.click()
+
+
+def open_from_path(page, name: str) -> None:
+    """In an open JupyterLab, File ▸ Open from Path… ``name``; wait for its kernel to be idle
+    and fold the file browser away, as :func:`open_notebook` leaves it."""
+    _menu(page, "File", "Open from Path…")
+    dialog = page.locator(".jp-Dialog").first
+    dialog.locator("input").first.fill(name)
+    dialog.locator(".jp-Dialog-footer .jp-mod-accept").first.click()
+    page.wait_for_selector(".jp-NotebookPanel:not(.lm-mod-hidden) .jp-Notebook", timeout=KERNEL_TIMEOUT)
+    page.wait_for_function(_KERNEL_IDLE_JS, timeout=KERNEL_TIMEOUT, polling=200)
+    show_file_browser(page, False)
+
+
+def close_notebook(page) -> None:
+    """File ▸ Close and Shut Down Notebook, each question it asks accepted (save, shut down);
+    wait until no notebook is open."""
+    _menu(page, "File", "Close and Shut Down Notebook…")
+    deadline = time.monotonic() + 60
+    while page.locator(".jp-NotebookPanel").count() and time.monotonic() < deadline:
+        accept = page.locator(".jp-Dialog .jp-Dialog-footer .jp-mod-accept")
+        if accept.count():
+            accept.first.click()
+        page.wait_for_timeout(100)
+    if page.locator(".jp-NotebookPanel").count():
+        raise TimeoutError("a notebook is still open 60 s after Close and Shut Down Notebook")
 
 
 def show_file_browser(page, shown: bool) -> None:

@@ -115,7 +115,11 @@ def pytest_runtest_makereport(item, call):
     return rep
 
 
-def new_page(browser, width: int = 1600, height: int = 1000):
+#: The size of a new page. [CSS px]
+PAGE_SIZE = (1600, 1000)
+
+
+def new_page(browser, width: int = PAGE_SIZE[0], height: int = PAGE_SIZE[1]):
     """A fresh browser context and page (downloads accepted), and the list its console fills."""
     context = browser.new_context(viewport={"width": width, "height": height}, device_scale_factor=1,
                                   accept_downloads=True)

@@ -4,9 +4,13 @@ the dashboard fits the notebook's width on a laptop's and a desktop's screen, fi
 open or closed; the export buttons download the files to the browser. And JupyterLab as
 README's command starts it opens without asking about Jupyter's news.
 
-One JupyterLab server serves the session (see conftest.py); each notebook gets a fresh browser
-context, is opened and run once, for all the tests of it, as ``benchmarks/lab.py`` does it
-(the browser benchmark too). Screenshots of each dashboard are saved under ``test-artifacts/``.
+One JupyterLab server serves the session (see conftest.py), and one JupyterLab page the
+notebooks of a test process, one after the other, as a person works through them: File ▸ Open
+from Path…, Run All Cells, the tests of it, then File ▸ Close and Shut Down Notebook…
+(``benchmarks/lab.py``). Loading JupyterLab anew for each notebook cost about twice what
+opening a notebook in it does; a notebook whose opening or closing fails gets the page
+replaced, so that the next one starts afresh. Screenshots of each dashboard are saved under
+``test-artifacts/``.
 """
 
 from __future__ import annotations
@@ -19,9 +23,18 @@ from types import SimpleNamespace
 
 import pytest
 
-from benchmarks.lab import jupyterlab_as_in_readme, open_notebook, run_all_cells, show_file_browser
+from benchmarks.lab import (
+    close_notebook,
+    jupyterlab_as_in_readme,
+    open_from_path,
+    open_lab,
+    open_notebook,
+    run_all_cells,
+    show_file_browser,
+)
 
 from .conftest import (
+    PAGE_SIZE,
     VIEWPORTS,
     artifact_path,
     assert_no_errors,
@@ -54,24 +67,62 @@ async (ms) => {
 """
 
 
+class LabPage:
+    """One JupyterLab page that opens the notebooks one after the other (module docstring)."""
+
+    def __init__(self, browser, server):
+        self.browser, self.server = browser, server
+        self.context = self.page = self.console = None
+
+    def open(self, name: str):
+        """``name`` opened in the page (JupyterLab loaded first if the page is new), at the
+        size a new page has; (page, its console since)."""
+        if self.page is None:
+            self.context, self.page, self.console = new_page(self.browser)
+            open_lab(self.page, self.server)
+        self.console.clear()
+        self.page.set_viewport_size({"width": PAGE_SIZE[0], "height": PAGE_SIZE[1]})
+        open_from_path(self.page, name)
+        return self.page, self.console
+
+    def close_notebook(self):
+        """Close the open notebook and shut its kernel down; a new page if that fails."""
+        try:
+            close_notebook(self.page)
+        except Exception:
+            self.discard()
+
+    def discard(self):
+        if self.context is not None:
+            self.context.close()
+        self.context = self.page = self.console = None
+
+
+@pytest.fixture(scope="module")
+def lab_page(browser, lab_server):
+    pages = LabPage(browser, lab_server)
+    yield pages
+    pages.discard()
+
+
 @pytest.fixture(scope="module", params=notebook_names())
-def lab_notebook(request, browser, lab_server):
+def lab_notebook(request, lab_page, lab_server):
     """A notebook opened in JupyterLab and run once (Run All Cells), for all the tests of it."""
     name = request.param
-    context, page, console = new_page(browser)
     before = exported_on_server(lab_server.root)
     try:
-        open_notebook(page, lab_server, name)
+        page, console = lab_page.open(name)
         run_all_cells(page)
     except BaseException:
-        artifact_path(f"failure-lab-{safe_name(name)}-run.txt").write_text("\n".join(console))
-        page.screenshot(path=str(artifact_path(f"failure-lab-{safe_name(name)}-run.png")))
-        context.close()
+        if lab_page.page is not None:
+            artifact_path(f"failure-lab-{safe_name(name)}-run.txt").write_text("\n".join(lab_page.console))
+            lab_page.page.screenshot(path=str(artifact_path(f"failure-lab-{safe_name(name)}-run.png")))
+        lab_page.discard()
         raise
     notebook = page.locator(".jp-NotebookPanel:not(.lm-mod-hidden) .jp-Notebook").first
     yield SimpleNamespace(name=name, page=page, console=console, notebook=notebook, server=lab_server,
                           files_before=before)
-    context.close()
+    lab_page.close_notebook()
 
 
 @pytest.fixture
