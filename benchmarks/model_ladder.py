@@ -9,6 +9,9 @@ At the defaults (the case study, 300 km/h over the paper's 5.35 m dip of 1 mm), 
   Winkler panel recomputed and blitted (what follows the mouse);
 * ``move_faint`` — the first move after a result: the same, plus the beam model's two axes drawn
   again with its curves faint;
+* ``axes_redrawn`` — what the beam model's curves would cost if they were not animated: its two
+  axes (the forces', the rail seat's) drawn again in place and blitted, as a move must when
+  static curves turn faint; against ``blit_only``, the same frame blitted, timed interleaved;
 * ``beam_here`` — the beam model's two runs (over the dip, on a perfect rail) one after the other
   in this process, on a track whose modes are cached (a speed or defect change);
 * ``beam_here_cold`` — the same on a new track (a layer or m₀ change: the Bloch modes again);
@@ -29,6 +32,7 @@ import json
 import os
 import statistics
 import time
+from pathlib import Path
 
 import matplotlib
 
@@ -63,6 +67,15 @@ def bench_model_ladder(quick=False):
         d.timings.clear()
         d.set(speed=kmh)
         (faint if current else blit).append(d.timings[-1])
+    # The beam model's two axes drawn again in place (what a faint turn of static curves needs)
+    # against a blit of the same frame, interleaved.
+    canvas = d.fig.canvas
+    canvas.draw()
+    limits = {ax: (ax.get_xlim(), ax.get_ylim()) for ax in (d.ax, d.sleeper_ax)}
+    redrawn, blitted = [], []
+    for _ in range(moves):
+        redrawn.append(_timed(lambda: d.blit._redraw_axes(limits)))
+        blitted.append(_timed(lambda: d.blit.show(full=False)))
     d.set(speed=300.0)
     d.compute_beam(workers=True)  # start the workers (not timed)
 
@@ -96,6 +109,7 @@ def bench_model_ladder(quick=False):
     return {
         "case": "defaults of ModelLadderDashboard: case study, 300 km/h, 5.35 m, 1 mm",
         "move_blit": med(blit), "move_faint": med(faint) if faint else float("nan"),
+        "axes_redrawn": med(redrawn), "blit_only": med(blitted),
         "beam_here": med(here), "beam_here_all": here,
         "beam_here_cold": med(cold),
         "beam_workers": med(workers), "beam_workers_all": workers,
@@ -107,11 +121,55 @@ def bench_model_ladder(quick=False):
     }
 
 
+RESULTS = Path(__file__).resolve().parent / "results" / "model_ladder.md"
+
+#: The rows of the Markdown summary: (key, what it is).
+ROWS = [
+    ("move_blit", "a speed move, the beam model faint (what follows the mouse)"),
+    ("move_faint", "the first move after a result (its curves turn faint)"),
+    ("blit_only", "a frame blitted"),
+    ("axes_redrawn", "the beam model's two axes drawn again in place, then blitted"),
+    ("beam_here", "the beam model's two runs, here, one after the other"),
+    ("beam_here_cold", "the same on a new track (its Bloch modes again)"),
+    ("beam_workers", "both runs at once in the two worker processes"),
+    ("release_to_shown", "from the last move to the beam model shown (the release delay included)"),
+]
+
+
+def markdown(result):
+    """The result as a Markdown table of medians [ms]."""
+    lines = [f"Case: {result['case']}; medians of {result['repeats']['moves']} moves and "
+             f"{result['repeats']['beam']} beam runs; release delay {result['release_delay'] * 1e3:.0f} ms.", "",
+             "| what | median [ms] |", "|---|---|"]
+    lines += [f"| `{key}`: {what} | {result[key] * 1e3:.1f} |" for key, what in ROWS]
+    lines += ["", f"Drawing the two axes again costs {result['axes_redrawn'] / result['blit_only']:.1f}× a blit "
+              f"({(result['axes_redrawn'] - result['blit_only']) * 1e3:.0f} ms more): why the beam model's "
+              "curves are animated. Its two runs one after the other here ÷ side by side in the workers: "
+              f"{result['ratio_workers']:.2f}."]
+    return "\n".join(lines)
+
+
 def main(argv=None):
+    from .report import load_average, machine, machine_line
+
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--quick", action="store_true")
+    parser.add_argument("--out", type=Path, default=None,
+                        help=f"write the Markdown there (a full run: {RESULTS.relative_to(RESULTS.parents[2])})")
+    parser.add_argument("--json", action="store_true", help="print the whole result as JSON")
     args = parser.parse_args(argv)
-    print(json.dumps(bench_model_ladder(quick=args.quick), indent=1, default=float))
+    m = machine()
+    result = bench_model_ladder(quick=args.quick)
+    m["load_average_end"] = load_average()
+    if args.json:
+        print(json.dumps(result, indent=1, default=float))
+    text = (f"# benchmarks/model_ladder.py\n\n`python -m benchmarks.model_ladder{' --quick' if args.quick else ''}`: "
+            f"{machine_line(m)}\n\n{markdown(result)}\n")
+    print(text)
+    if args.out is not None:
+        args.out.parent.mkdir(parents=True, exist_ok=True)
+        args.out.write_text(text, encoding="utf-8")
+    return result
 
 
 if __name__ == "__main__":

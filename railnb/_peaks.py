@@ -210,8 +210,9 @@ def large_y_max(n):
 
 # -- many n at once: μ*(n) interpolated -----------------------------------------------------------
 
-#: Arrays of at least this many n (the design map, a benchmark) use the interpolated μ*(n):
-#: its table costs ~0.25 s once, what the polishing path spends on ~3·10⁵ n.
+#: Arrays of at least this many n (the design map, a benchmark) use the interpolated μ*(n): its
+#: table is built once per process, which only arrays this large repay (what it costs:
+#: benchmarks/results/latest.md, ``peak_response``, "its table of μ*(n)").
 SPLINE_MIN_SIZE = 4096
 #: ... for n below this; above, the polishing path (large_y_max).
 SPLINE_TOP = 100.0

@@ -652,9 +652,10 @@ def _gain(w2, h, m, M, zeta, kind):
 
 #: Elements of the gain matrix (speeds × Ω grid) evaluated at a time, about 1 MB of float64:
 #: its temporaries then stay in the processor's cache and in memory already mapped. Over the
-#: random-track dashboard's 96 speeds at once the same sums took 4–8× as long in a process
-#: that got fresh pages for each large temporary (a kernel under ipympl, here: 27 ms a slider
-#: step against 6); in the headless benchmark's process both cost the same.
+#: random-track dashboard's 96 speeds at once the same sums took several times as long in a
+#: process that got fresh pages for each large temporary (a kernel under ipympl, measured once
+#: by hand); the headless benchmarks' processes do not show it (both cost the same there), so
+#: no results file holds it: the browser benchmark's notebook 08 is where it would show.
 _BLOCK = 2**17
 
 

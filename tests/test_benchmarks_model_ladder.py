@@ -6,9 +6,13 @@ import math
 from benchmarks import model_ladder as bench
 
 
-def test_bench_model_ladder_quick():
-    result = bench.bench_model_ladder(quick=True)
-    for key in ("move_blit", "move_faint", "beam_here", "beam_here_cold", "beam_workers", "release_to_shown"):
+def test_bench_model_ladder_quick(tmp_path):
+    out = tmp_path / "model_ladder.md"
+    result = bench.main(["--quick", "--out", str(out)])
+    for key, _ in bench.ROWS:
         assert result[key] > 0 and math.isfinite(result[key]), key
     # a release shows the result no sooner than the release delay after the last move
     assert min(result["release_to_shown_all"]) > result["release_delay"]
+    text = out.read_text(encoding="utf-8")
+    assert text.startswith("# benchmarks/model_ladder.py") and "--quick" in text
+    assert f"| {result['axes_redrawn'] * 1e3:.1f} |" in text

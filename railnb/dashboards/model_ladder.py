@@ -58,7 +58,6 @@ from __future__ import annotations
 
 import dataclasses
 import math
-import time
 from functools import cached_property
 
 import ipywidgets as widgets
@@ -436,9 +435,9 @@ class ModelLadderDashboard(Dashboard):
 
     def animated_artists(self):
         # The beam model's curves too, although they change only with a result (and between
-        # current and faint): blitting them costs no more than the paper's curves alone (8.6
-        # against 8.5 ms a move, headless), while drawing their two axes again when they turned
-        # faint cost 110 ms — on the first key step after every rest.
+        # current and faint): static, they would need their two axes drawn again on the first
+        # key step after every rest, many times a blit's cost (`python -m benchmarks.model_ladder`:
+        # benchmarks/results/model_ladder.md, axes_redrawn against blit_only).
         return [self.flight, self.beam_contact, self.beam_seat, self.beam_seat_dots,
                 self.dip_line, self.dip_ends, self.paper_contact, self.paper_track, self.paper_seat, self.speed_band,
                 self.speed_line,
@@ -518,7 +517,7 @@ class ModelLadderDashboard(Dashboard):
         self.warn(text[:1].upper() + text[1:] + "." if text else "")
 
     def _readout(self, st, cmp):
-        one, t, w = st["one_dof"], st["track"], st["wheel"]
+        one, w = st["one_dof"], st["wheel"]
         rows = [
             ("n = λ/(V T_n); f₁ = V/λ", f"{fmt(st['n'], '', 5)}; {fmt(st['speed'] / st['wavelength'], 'Hz')}"),
             ("h_TRACK; m_TRACK", f"{fmt(units.n_per_m_to_kn_per_mm(one.h_track), 'kN/mm')}; "
