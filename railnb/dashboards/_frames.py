@@ -22,6 +22,10 @@ state, beside its public ``set_image_mode``), so it is
 installed only on a canvas that has them all, and never when the environment variable
 ``RAILNB_PLAIN_FRAMES`` is set; otherwise the canvas keeps Matplotlib's own method. The
 tests decode both methods' frames over the same draws and blits and require the same pixels.
+
+Upstream: the change belongs in Matplotlib's ``get_diff_image``, and this module would then
+go. The offer to Matplotlib is written (``docs/upstream/matplotlib-webagg-frames.md``) but not
+yet filed: this project's machine cannot reach GitHub.
 """
 
 from __future__ import annotations
