@@ -211,7 +211,8 @@ def _moves_show_full_draws(dashboard):
             moved = value != control.value  # a control set to its own value sends no event: no redraw
             dashboard.set(**{name: value})
             changed = sum(old != new for old, new in zip(before, dashboard._limits()))
-            kind = "blit" if not changed else "full" if changed == len(before) else "axes"
+            whole = changed == len(before) or not dashboard.blit.axes_in_place
+            kind = "blit" if not changed else "full" if whole else "axes"
             expected[kind] += moved
             shown = np.asarray(canvas.buffer_rgba()).copy()
             dashboard.blit.legend_cache.clear()
@@ -221,6 +222,39 @@ def _moves_show_full_draws(dashboard):
     assert expected["blit"] > 0, "no slider move was blitted"
     assert dashboard.redraws == expected
     return expected
+
+
+@pytest.mark.parametrize("switch", ["RAILNB_PLAIN_AXES", "RAILNB_PLAIN_LEGENDS"])
+def test_without_an_extra_of_the_blit_engine_the_pixels_are_the_same(switch, monkeypatch):
+    """The browser benchmark's variants turn off one extra of the blit engine each (axes
+    redrawn in place, legends kept as pixels): they must show what it shows, and turn off
+    what they say."""
+    from railnb.dashboards.conclusions import ConclusionsDashboard
+
+    shipped = ConclusionsDashboard()
+    monkeypatch.setenv(switch, "1")
+    plain = ConclusionsDashboard()
+    assert (plain.blit.axes_in_place, plain.blit.legends_as_pixels) == (
+        switch != "RAILNB_PLAIN_AXES", switch != "RAILNB_PLAIN_LEGENDS")
+    assert shipped.blit.axes_in_place and shipped.blit.legends_as_pixels and plain.blit.legends
+    done, shipped_done = _moves_show_full_draws(plain), _moves_show_full_draws(shipped)
+    if switch == "RAILNB_PLAIN_AXES":
+        assert done["axes"] == 0 and shipped_done["axes"] > 0
+    else:
+        assert plain.blit.legend_pixels == [] and done == shipped_done
+    # The same moves (the limits' hysteresis remembers them), then both drawn whole: one picture,
+    # but for the legends' rim: pasted legend pixels keep the 1-2 px around a frame as the
+    # background had them, where a legend drawn on top lets the curves show through.
+    a, b = np.asarray(shipped.fig.canvas.buffer_rgba()), np.asarray(plain.fig.canvas.buffer_rgba())
+    if switch == "RAILNB_PLAIN_AXES":
+        np.testing.assert_array_equal(a, b)
+    rows, cols = np.nonzero((a != b).any(axis=2))
+    rim = np.zeros(a.shape[:2], bool)
+    renderer = plain.fig.canvas.get_renderer()
+    for legend in plain.blit.legends:
+        box = legend.get_window_extent(renderer).padded(4.0)
+        rim[max(0, a.shape[0] - int(box.y1)):a.shape[0] - int(box.y0), max(0, int(box.x0)):int(box.x1)] = True
+    assert rim[rows, cols].all(), f"{(~rim[rows, cols]).sum()} pixels differ away from the legends"
 
 
 def test_legend_frames_are_whole(any_dashboard_to_read):

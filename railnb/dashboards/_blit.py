@@ -14,11 +14,15 @@ it and blits (:meth:`Blitter.show`). railnb adds:
   the rest of the blit); a legend is drawn again only when it or what lies under it changed.
 
 A :class:`~railnb.dashboards._base.Dashboard` owns one (``Dashboard.blit``) and counts how each
-move was shown. What each extra saves in the browser: ``benchmarks/README.md``.
+move was shown. What each extra saves in the browser: ``benchmarks/README.md``, measured
+against a kernel without it: ``RAILNB_PLAIN_AXES=1`` (a change of limits draws the whole
+figure) and ``RAILNB_PLAIN_LEGENDS=1`` (the legends drawn again over every blit), read when
+a dashboard is built (``python -m benchmarks.run --only browser:plain-axes``, ``plain-legends``).
 """
 
 from __future__ import annotations
 
+import os
 from functools import partial
 
 import matplotlib
@@ -75,6 +79,9 @@ class Blitter:
         self.legend_cache = {}
         #: Where each axes draws, by its limits.
         self.extents = AxesExtents()
+        #: The two extras, on unless the environment turns them off (module docstring).
+        self.axes_in_place = not os.environ.get("RAILNB_PLAIN_AXES")
+        self.legends_as_pixels = not os.environ.get("RAILNB_PLAIN_LEGENDS")
         fig.canvas.mpl_connect("draw_event", self.on_draw)
 
     def show(self, full=True, axes=None):
@@ -92,13 +99,13 @@ class Blitter:
         if bg is not None and bg[1] == self._canvas_size():
             if not full:
                 canvas.restore_region(bg[0])
-                self._draw_animated(canvas.get_renderer())
-                for pixels in self.legend_pixels:
-                    canvas.restore_region(pixels)
+                renderer = canvas.get_renderer()
+                self._draw_animated(renderer)
+                self._legends_on_top(renderer)
                 canvas.blit(self.fig.bbox)
                 self.fig.stale = False  # all of it is shown (the dashboard's _configure_canvas)
                 return "blit"
-            if axes and self._redraw_axes(axes):
+            if axes and self.axes_in_place and self._redraw_axes(axes):
                 self.fig.stale = False
                 return "axes"
         canvas.draw_idle()
@@ -192,11 +199,21 @@ class Blitter:
         canvas = self.fig.canvas
         background = canvas.copy_from_bbox(self.fig.bbox)
         self.background = (background, self._canvas_size())
-        self.legend_pixels = [self._legend_over_background(legend, renderer) for legend in self.legends]
+        if self.legends_as_pixels:
+            self.legend_pixels = [self._legend_over_background(legend, renderer) for legend in self.legends]
         canvas.restore_region(background)
         self._draw_animated(renderer)
-        for pixels in self.legend_pixels:
-            canvas.restore_region(pixels)
+        self._legends_on_top(renderer)
+
+    def _legends_on_top(self, renderer):
+        """The legends over the animated artists: their pixels pasted, or (without that extra)
+        drawn again."""
+        if self.legends_as_pixels:
+            for pixels in self.legend_pixels:
+                self.fig.canvas.restore_region(pixels)
+        else:
+            for legend in self.legends:
+                legend.draw(renderer)
 
     def _draw_animated(self, renderer):
         """Draw the animated artists over the background, in z-order."""
