@@ -86,8 +86,7 @@ RATIO_GOAL = 1.5
 # ``browser:plain-frames``: each notebook also in a second tab whose kernel has this
 # environment, measured side by side (Matplotlib's own encoding of ipympl's frames).
 COMPARE = {"plain-frames": ("RAILNB_PLAIN_FRAMES=1", {"RAILNB_PLAIN_FRAMES": "1"}),
-           # the blit engine's two extras (railnb.dashboards._blit): off in the variant's kernel
-           "plain-axes": ("RAILNB_PLAIN_AXES=1", {"RAILNB_PLAIN_AXES": "1"}),
+           # the blit engine's legends kept as pixels (railnb.dashboards._blit): off in the variant
            "plain-legends": ("RAILNB_PLAIN_LEGENDS=1", {"RAILNB_PLAIN_LEGENDS": "1"})}
 
 # Whether the tab's figures encode their frames with railnb's encoder (each canvas's verdict).

@@ -9,9 +9,9 @@ At the defaults (the case study, 300 km/h over the paper's 5.35 m dip of 1 mm), 
   Winkler panel recomputed and blitted (what follows the mouse);
 * ``move_faint`` — the first move after a result: the same, plus the beam model's two axes drawn
   again with its curves faint;
-* ``axes_redrawn`` — what the beam model's curves would cost if they were not animated: its two
-  axes (the forces', the rail seat's) drawn again in place and blitted, as a move must when
-  static curves turn faint; against ``blit_only``, the same frame blitted, timed interleaved;
+* ``full_draw`` — what the beam model's curves would cost if they were not animated: the whole
+  figure drawn again, as a move must when static curves turn faint; against ``blit_only``, the
+  same frame blitted, timed interleaved;
 * ``beam_here`` — the beam model's two runs (over the dip, on a perfect rail) one after the other
   in this process, on a track whose modes are cached (a speed or defect change);
 * ``beam_here_cold`` — the same on a new track (a layer or m₀ change: the Bloch modes again);
@@ -67,14 +67,13 @@ def bench_model_ladder(quick=False):
         d.timings.clear()
         d.set(speed=kmh)
         (faint if current else blit).append(d.timings[-1])
-    # The beam model's two axes drawn again in place (what a faint turn of static curves needs)
-    # against a blit of the same frame, interleaved.
+    # The whole figure drawn again (what a faint turn of static curves needs) against a blit of
+    # the same frame, interleaved.
     canvas = d.fig.canvas
     canvas.draw()
-    limits = {ax: (ax.get_xlim(), ax.get_ylim()) for ax in (d.ax, d.sleeper_ax)}
     redrawn, blitted = [], []
     for _ in range(moves):
-        redrawn.append(_timed(lambda: d.blit._redraw_axes(limits)))
+        redrawn.append(_timed(canvas.draw))
         blitted.append(_timed(lambda: d.blit.show(full=False)))
     d.set(speed=300.0)
     d.compute_beam(workers=True)  # start the workers (not timed)
@@ -109,7 +108,7 @@ def bench_model_ladder(quick=False):
     return {
         "case": "defaults of ModelLadderDashboard: case study, 300 km/h, 5.35 m, 1 mm",
         "move_blit": med(blit), "move_faint": med(faint) if faint else float("nan"),
-        "axes_redrawn": med(redrawn), "blit_only": med(blitted),
+        "full_draw": med(redrawn), "blit_only": med(blitted),
         "beam_here": med(here), "beam_here_all": here,
         "beam_here_cold": med(cold),
         "beam_workers": med(workers), "beam_workers_all": workers,
@@ -128,7 +127,7 @@ ROWS = [
     ("move_blit", "a speed move, the beam model faint (what follows the mouse)"),
     ("move_faint", "the first move after a result (its curves turn faint)"),
     ("blit_only", "a frame blitted"),
-    ("axes_redrawn", "the beam model's two axes drawn again in place, then blitted"),
+    ("full_draw", "the whole figure drawn again"),
     ("beam_here", "the beam model's two runs, here, one after the other"),
     ("beam_here_cold", "the same on a new track (its Bloch modes again)"),
     ("beam_workers", "both runs at once in the two worker processes"),
@@ -142,8 +141,8 @@ def markdown(result):
              f"{result['repeats']['beam']} beam runs; release delay {result['release_delay'] * 1e3:.0f} ms.", "",
              "| what | median [ms] |", "|---|---|"]
     lines += [f"| `{key}`: {what} | {result[key] * 1e3:.1f} |" for key, what in ROWS]
-    lines += ["", f"Drawing the two axes again costs {result['axes_redrawn'] / result['blit_only']:.1f}× a blit "
-              f"({(result['axes_redrawn'] - result['blit_only']) * 1e3:.0f} ms more): why the beam model's "
+    lines += ["", f"Drawing the whole figure again costs {result['full_draw'] / result['blit_only']:.1f}× a blit "
+              f"({(result['full_draw'] - result['blit_only']) * 1e3:.0f} ms more): why the beam model's "
               "curves are animated. Its two runs one after the other here ÷ side by side in the workers: "
               f"{result['ratio_workers']:.2f}."]
     return "\n".join(lines)

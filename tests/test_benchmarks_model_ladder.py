@@ -15,4 +15,4 @@ def test_bench_model_ladder_quick(tmp_path):
     assert min(result["release_to_shown_all"]) > result["release_delay"]
     text = out.read_text(encoding="utf-8")
     assert text.startswith("# benchmarks/model_ladder.py") and "--quick" in text
-    assert f"| {result['axes_redrawn'] * 1e3:.1f} |" in text
+    assert f"| {result['full_draw'] * 1e3:.1f} |" in text

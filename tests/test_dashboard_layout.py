@@ -196,7 +196,7 @@ def test_blits_stay_exact_after_a_resize(any_dashboard):
             assert shown.shape[:2] == (round(any_dashboard.fig.bbox.height), round(any_dashboard.fig.bbox.width))
             np.testing.assert_array_equal(shown, _full_draw(any_dashboard),
                                           err_msg=f"{type(any_dashboard).__name__} at {width:.0%}, {name}={value}")
-        assert any_dashboard.redraws["blit"] + any_dashboard.redraws["axes"] > before["blit"] + before["axes"]
+        assert any_dashboard.redraws["blit"] > before["blit"]  # blitted over a background of the new size
 
 
 def test_a_resize_saves_a_background_of_the_new_size():

@@ -35,8 +35,8 @@ def test_no_slider_is_decorative(dashboard):
         dashboard.set(**{name: original})
 
 
-def test_sliders_bounded_with_units(dashboard_to_read):
-    for name, control in dashboard_to_read.controls.items():
+def test_sliders_bounded_with_units(any_dashboard_to_read):
+    for name, control in any_dashboard_to_read.controls.items():
         if hasattr(control, "min"):
             assert control.min < control.max and control.min <= control.value <= control.max
             if name not in ("damping_ratio",):
@@ -194,10 +194,10 @@ def test_an_animated_image_in_a_full_draw():
 
 def _moves_show_full_draws(dashboard):
     """Move every control (three steps, both ends, back) and check each frame against a full
-    draw with no legend reused; returns how many were blitted, drawn by axes, drawn whole."""
+    draw with no legend reused; returns how many were blitted and drawn whole."""
     canvas = dashboard.fig.canvas
     canvas.draw()
-    expected = {"blit": 0, "axes": 0, "full": 0}
+    expected = {"blit": 0, "full": 0}
     for name, control in dashboard.controls.items():
         start = control.value
         if hasattr(control, "min"):
@@ -210,10 +210,7 @@ def _moves_show_full_draws(dashboard):
             before = dashboard._limits()
             moved = value != control.value  # a control set to its own value sends no event: no redraw
             dashboard.set(**{name: value})
-            changed = sum(old != new for old, new in zip(before, dashboard._limits()))
-            whole = changed == len(before) or not dashboard.blit.axes_in_place
-            kind = "blit" if not changed else "full" if whole else "axes"
-            expected[kind] += moved
+            expected["full" if dashboard._limits() != before else "blit"] += moved
             shown = np.asarray(canvas.buffer_rgba()).copy()
             dashboard.blit.legend_cache.clear()
             canvas.draw()
@@ -224,30 +221,22 @@ def _moves_show_full_draws(dashboard):
     return expected
 
 
-@pytest.mark.parametrize("switch", ["RAILNB_PLAIN_AXES", "RAILNB_PLAIN_LEGENDS"])
-def test_without_an_extra_of_the_blit_engine_the_pixels_are_the_same(switch, monkeypatch):
-    """The browser benchmark's variants turn off one extra of the blit engine each (axes
-    redrawn in place, legends kept as pixels): they must show what it shows, and turn off
-    what they say."""
+def test_without_the_legends_pixels_the_picture_is_the_same(monkeypatch):
+    """The browser benchmark's variant ``plain-legends`` draws the legends again over every
+    blit instead of pasting their pixels: it must show what the shipped engine shows, and
+    keep no pixels."""
     from railnb.dashboards.conclusions import ConclusionsDashboard
 
     shipped = ConclusionsDashboard()
-    monkeypatch.setenv(switch, "1")
+    monkeypatch.setenv("RAILNB_PLAIN_LEGENDS", "1")
     plain = ConclusionsDashboard()
-    assert (plain.blit.axes_in_place, plain.blit.legends_as_pixels) == (
-        switch != "RAILNB_PLAIN_AXES", switch != "RAILNB_PLAIN_LEGENDS")
-    assert shipped.blit.axes_in_place and shipped.blit.legends_as_pixels and plain.blit.legends
+    assert shipped.blit.legends_as_pixels and not plain.blit.legends_as_pixels and plain.blit.legends
     done, shipped_done = _moves_show_full_draws(plain), _moves_show_full_draws(shipped)
-    if switch == "RAILNB_PLAIN_AXES":
-        assert done["axes"] == 0 and shipped_done["axes"] > 0
-    else:
-        assert plain.blit.legend_pixels == [] and done == shipped_done
+    assert plain.blit.legend_pixels == [] and shipped.blit.legend_pixels and done == shipped_done
     # The same moves (the limits' hysteresis remembers them), then both drawn whole: one picture,
     # but for the legends' rim: pasted legend pixels keep the 1-2 px around a frame as the
     # background had them, where a legend drawn on top lets the curves show through.
     a, b = np.asarray(shipped.fig.canvas.buffer_rgba()), np.asarray(plain.fig.canvas.buffer_rgba())
-    if switch == "RAILNB_PLAIN_AXES":
-        np.testing.assert_array_equal(a, b)
     rows, cols = np.nonzero((a != b).any(axis=2))
     rim = np.zeros(a.shape[:2], bool)
     renderer = plain.fig.canvas.get_renderer()
@@ -273,25 +262,6 @@ def test_legend_frames_are_whole(any_dashboard_to_read):
         for x in (box.x0, box.x1):  # the left and right edges: frame grey, not background
             near = pixels[row, int(np.floor(x)) - 1:int(np.ceil(x)) + 1, :3].astype(int)
             assert (near.sum(axis=1) < 3 * 235).any(), (type(dashboard).__name__, x, near.tolist())
-
-
-def test_partial_redraw_draws_only_the_changed_axes():
-    """A move that rescales one axes of several draws that axes again, not the others."""
-    from railnb.dashboards.random_track import RandomTrackDashboard
-
-    d = RandomTrackDashboard()
-    d.fig.canvas.draw()
-    drawn = []
-    for ax in d.fig.axes:
-        original = ax.draw
-        ax.draw = lambda renderer, ax=ax, original=original: (drawn.append(ax), original(renderer))
-    before = d._limits()
-    d.set(sagitta=d.controls["sagitta"].max)  # only the isolated dip's curve (speed axes) grows
-    changed = [ax for ax, old, new in zip(d.fig.axes, before, d._limits()) if old != new]
-    assert changed == [d.ax_speed]
-    assert drawn == [d.ax_speed]
-    assert d.redraws == {"blit": 0, "axes": 1, "full": 0}
-    plt.close(d.fig)
 
 
 def test_random_track_long_stiff_light_corner_regression():

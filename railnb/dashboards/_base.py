@@ -6,10 +6,8 @@ control calls :meth:`Dashboard.update`, which only sets the data of existing art
 and then redraws. The redraw blits where it can: the artists a dashboard lists in
 :meth:`Dashboard.animated_artists` are drawn over a saved background of everything
 else, so a slider move costs a few lines, not the axes, ticks and legend. When an
-update changes axis limits (detected automatically), only the axes whose limits
-changed are drawn again, into their own part of the background (the rest of it is
-kept), and a legend is drawn again only when what lies under it changed. Where an axes
-draws is Matplotlib's ``Axes.get_tightbbox``, cached by the limits (:mod:`._extents`); that engine is
+update changes axis limits (detected automatically), the figure is drawn again whole, and
+a legend is drawn again only when what lies under it changed. That engine is
 :class:`._blit.Blitter`, one per dashboard (``Dashboard.blit``).
 :meth:`Dashboard.fit_limits` rescales an axis only when the data leave it or shrink
 well inside it, so that most moves keep the limits and blit. Tests drive it headless with
@@ -162,8 +160,8 @@ class Dashboard:
         self.readout = widgets.HTML()
         self.message = widgets.HTML()
         self.timings: list[float] = []
-        #: How each change was shown: blitted, by redrawing the changed axes, or in full.
-        self.redraws = {"blit": 0, "axes": 0, "full": 0}
+        #: How each change was shown: blitted, or drawn in full.
+        self.redraws = {"blit": 0, "full": 0}
         with _figure(figsize=self.figsize) as fig:
             self.fig = fig
         self.build()
@@ -175,7 +173,6 @@ class Dashboard:
         self.update()
         self._first_fit = False
         self.layout()
-        self.blit.warm_extents()
         for control in self.controls.values():
             control.observe(self._on_change, names="value")
 
@@ -189,8 +186,8 @@ class Dashboard:
     def layout(self):
         """Lay the figure out, once: after the first :meth:`update`, so that the margins fit
         the preset's tick labels, not the placeholders :meth:`build` put on the axes (too
-        narrow a margin lets a neighbour's labels reach into an axes, and a rescale of one
-        then redraws both). Default ``tight_layout``; a dashboard with its own grid keeps it.
+        narrow a margin lets a neighbour's labels reach into an axes). Default
+        ``tight_layout``; a dashboard with its own grid keeps it.
         """
         self.fig.tight_layout()
 
@@ -257,9 +254,8 @@ class Dashboard:
             self.after_update()
 
     def _redraw_changed(self, before):
-        """Blit, or redraw the axes whose limits changed since ``before`` (:meth:`_limits`)."""
-        changed = {ax: old for ax, old, new in zip(self.fig.axes, before, self._limits()) if old != new}
-        self.redraw(full=bool(changed), axes=changed)
+        """Blit, or draw the whole figure if some axis limits changed since ``before`` (:meth:`_limits`)."""
+        self.redraw(full=self._limits() != before)
 
     def after_update(self):
         """Called after each move has been shown (a control, or one :meth:`set`), under the lock:
@@ -268,12 +264,10 @@ class Dashboard:
     def _limits(self):
         return [(ax.get_xlim(), ax.get_ylim()) for ax in self.fig.axes]
 
-    def redraw(self, full=True, axes=None):
-        """Show the updated artists: blit them over the saved background, or draw more
-        (:meth:`._blit.Blitter.show`: ``full=False`` blits, ``axes`` — those whose limits changed,
-        mapped to their limits before — redraws only them, else a full draw); counted in
-        :attr:`redraws`."""
-        self.redraws[self.blit.show(full, axes)] += 1
+    def redraw(self, full=True):
+        """Show the updated artists: blit them over the saved background (``full=False``), or
+        draw the whole figure (:meth:`._blit.Blitter.show`); counted in :attr:`redraws`."""
+        self.redraws[self.blit.show(full)] += 1
 
     def fit_limits(self, ax, low, high, *, axis="y", pad=0.08, slack=0.3, log=False, headroom=0.3):
         """Fit an axis to the data range [low, high], with hysteresis.
@@ -364,7 +358,6 @@ class Dashboard:
             self.fig.set_size_inches((new[0] * ratio + 1e-3) / self.fig.dpi, (new[1] * ratio + 1e-3) / self.fig.dpi,
                                      forward=True)
             self.layout()
-            self.blit.warm_extents()
             self.fig.canvas.draw_idle()  # a full draw, which saves the background at the new size
             return self._css_size()
 

@@ -1,23 +1,19 @@
-"""The blit engine of the dashboards: Matplotlib's ``BlitManager``, with railnb's two extras.
+"""The blit engine of the dashboards: Matplotlib's ``BlitManager``, with legends kept as pixels.
 
 As in Matplotlib's blitting tutorial (*Faster rendering by using blitting*), the artists that
 change on a move are *animated*: a full draw paints everything else, and :meth:`Blitter.on_draw`
 saves that as the background; a move restores the background, draws the animated artists over
-it and blits (:meth:`Blitter.show`). railnb adds:
-
-- **axes redrawn in place.** When an update changes some axes' limits, only those axes, and
-  whatever reaches into their region, are painted again into the saved background; the rest of
-  it is kept (:meth:`Blitter._redraw_axes`). Where an axes draws is its ``get_tightbbox``,
-  cached by the limits (:mod:`._extents`).
-- **legends kept as pixels.** Legends are drawn once per background with an opaque frame, and
-  their pixels pasted back over each blit (drawing their text every move would cost as much as
-  the rest of the blit); a legend is drawn again only when it or what lies under it changed.
+it and blits (:meth:`Blitter.show`); a move that changes axis limits draws the whole figure.
+railnb adds **legends kept as pixels**: legends are drawn once per background with an opaque
+frame, and their pixels pasted back over each blit; a legend is drawn again only when it or
+what lies under it changed.
 
 A :class:`~railnb.dashboards._base.Dashboard` owns one (``Dashboard.blit``) and counts how each
-move was shown. What each extra saves in the browser: ``benchmarks/README.md``, measured
-against a kernel without it: ``RAILNB_PLAIN_AXES=1`` (a change of limits draws the whole
-figure) and ``RAILNB_PLAIN_LEGENDS=1`` (the legends drawn again over every blit), read when
-a dashboard is built (``python -m benchmarks.run --only browser:plain-axes``, ``plain-legends``).
+move was shown. Measured where a person feels it, against a kernel with ``RAILNB_PLAIN_LEGENDS=1``
+(the legends drawn again over every blit; read when a dashboard is built), the legends' pixels
+save 37–70 ms a key step (``benchmarks/results/browser/blit_extras.md``). The same run measured
+the axes whose limits changed redrawn in place instead of the whole figure: 0.2–1.3 ms of kernel
+CPU a key step, under the 10 ms an optimisation must save, so that was removed.
 """
 
 from __future__ import annotations
@@ -27,11 +23,7 @@ from functools import partial
 
 import matplotlib
 import numpy as np
-from matplotlib.axes import Axes
 from matplotlib.image import AxesImage
-from matplotlib.transforms import Bbox
-
-from ._extents import AxesExtents
 
 __all__ = ["Blitter"]
 
@@ -77,99 +69,30 @@ class Blitter:
         self.legend_pixels = []
         #: legend -> (its state, the pixels under it, its pixels)
         self.legend_cache = {}
-        #: Where each axes draws, by its limits.
-        self.extents = AxesExtents()
-        #: The two extras, on unless the environment turns them off (module docstring).
-        self.axes_in_place = not os.environ.get("RAILNB_PLAIN_AXES")
+        #: Legends kept as pixels, unless the environment turns that off (module docstring).
         self.legends_as_pixels = not os.environ.get("RAILNB_PLAIN_LEGENDS")
         fig.canvas.mpl_connect("draw_event", self.on_draw)
 
-    def show(self, full=True, axes=None):
-        """Show the updated artists: blit them over the saved background, or draw more; returns
-        how: "blit", "axes" or "full".
+    def show(self, full=True):
+        """Show the updated artists: blit them over the saved background, or draw the whole
+        figure; returns how: "blit" or "full".
 
         ``full=False`` blits when there is a background of the current size (saved by
-        the last full draw); ``axes`` (those whose limits changed, mapped to their limits
-        before, ((x0, x1), (y0, y1))) draws only them and what overlaps them into the
-        background, then blits; otherwise ``draw_idle`` redraws the whole figure (which
+        the last full draw); otherwise ``draw_idle`` redraws the whole figure (which
         saves a new background).
         """
         canvas = self.fig.canvas
         bg = self.background
-        if bg is not None and bg[1] == self._canvas_size():
-            if not full:
-                canvas.restore_region(bg[0])
-                renderer = canvas.get_renderer()
-                self._draw_animated(renderer)
-                self._legends_on_top(renderer)
-                canvas.blit(self.fig.bbox)
-                self.fig.stale = False  # all of it is shown (the dashboard's _configure_canvas)
-                return "blit"
-            if axes and self.axes_in_place and self._redraw_axes(axes):
-                self.fig.stale = False
-                return "axes"
+        if not full and bg is not None and bg[1] == self._canvas_size():
+            canvas.restore_region(bg[0])
+            renderer = canvas.get_renderer()
+            self._draw_animated(renderer)
+            self._legends_on_top(renderer)
+            canvas.blit(self.fig.bbox)
+            self.fig.stale = False  # all of it is shown (the dashboard's _configure_canvas)
+            return "blit"
         canvas.draw_idle()
         return "full"
-
-    def _redraw_axes(self, changed):
-        """Draw the static parts of the ``changed`` axes ({axes: limits before}) again, in
-        place; False if it can't.
-
-        Each changed axes' region (its extent before and after the change, ticks and
-        labels included) is repainted exactly as a full draw would paint it: the figure
-        patch, then every static artist that reaches into the region, in the figure's
-        order. The rest of the saved background is kept. The extents come from
-        ``get_tightbbox``, which covers every pixel an axes draws, cached by the axes'
-        limits (:meth:`_extent`). An axes with a fixed aspect (its position would
-        depend on its limits) gets a full draw instead.
-        """
-        if len(changed) == len(self.fig.axes):  # nothing to keep: a full draw is as cheap
-            return False
-        if any(ax.get_aspect() != "auto" for ax in changed):
-            return False
-        canvas = self.fig.canvas
-        renderer = canvas.get_renderer()
-        extents = {ax: self._extent(ax, (ax.get_xlim(), ax.get_ylim()), renderer) for ax in self.fig.axes}
-        before = {ax: self._extent(ax, limits, renderer) for ax, limits in changed.items()}
-        regions = []
-        for ax in changed:
-            region = Bbox.union([before[ax], extents[ax]]).padded(2.0)
-            region = Bbox.intersection(region, self.fig.bbox)
-            if region is not None:
-                regions.append(region)
-        # A neighbour reaches a region if its extent, plus 1 px of antialiasing, meets the
-        # region's pixels (its bounds rounded outwards: 1 px more).
-        reach = [region.padded(2.0) for region in regions]
-        artists = sorted(
-            (a for a in self.fig.get_children() if a is not self.fig.patch and not a.get_animated()),
-            key=lambda artist: artist.get_zorder(),
-        )
-        renderer.clear()
-        self.fig.patch.draw(renderer)
-        for artist in artists:
-            if not isinstance(artist, Axes) or any(extents[artist].overlaps(r) for r in reach):
-                artist.draw(renderer)
-        pieces = [canvas.copy_from_bbox(region) for region in regions]
-        canvas.restore_region(self.background[0])
-        for piece in pieces:
-            canvas.restore_region(piece)
-        self._finish_background(renderer)
-        canvas.blit(self.fig.bbox)
-        return True
-
-    def warm_extents(self):
-        """Where each axes draws at the preset, computed now rather than on the first slider
-        move that redraws one axes of several (it needs the extents of all of them)."""
-        canvas = self.fig.canvas
-        if len(self.fig.axes) > 1 and self.animated and hasattr(canvas, "get_renderer"):
-            renderer = canvas.get_renderer()
-            for ax in self.fig.axes:
-                self._extent(ax, (ax.get_xlim(), ax.get_ylim()), renderer)
-
-    def _extent(self, ax, limits, renderer):
-        """Where ``ax`` draws with ``limits`` ((xlim, ylim)): its ``get_tightbbox``, cached
-        by the limits of every axes (:mod:`._extents`)."""
-        return self.extents.get(ax, limits, renderer, self._canvas_size())
 
     def _canvas_size(self):
         return tuple(self.fig.bbox.bounds)

@@ -174,7 +174,7 @@ class AcceptabilityDashboard(ShowsVerdict, Dashboard):
         ax.set_ylabel("sagitta α [mm]")
         ax.grid(True, which="major", color="0.88", lw=0.8)
         ax.grid(True, which="minor", color="0.95", lw=0.5)
-        # A figure legend, beside the axes: not part of the axes' extent (what a redraw repaints)
+        # A figure legend, beside the axes, kept as pixels over the blits like the axes legends
         self.legend = self.fig.legend(handles=[self.beam_region, *ax.get_lines()], loc="upper right",
                                       bbox_to_anchor=(0.99, 0.96), fontsize="x-small", borderaxespad=0.0)
 
