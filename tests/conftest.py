@@ -66,12 +66,7 @@ SLOW = {
     "tests/test_passage.py::test_evenly_spaced_path_equals_the_general_closed_form",
     "tests/test_recording_line.py::test_every_planted_dip_the_threshold_promises_is_found",
     "tests/test_recording_screening.py::test_many_files_on_a_dask_cluster_give_the_same_table",
-    "tests/test_redraw_caches.py::test_a_savefig_is_matplotlibs_own[AcceptabilityDashboard]",
-    "tests/test_redraw_caches.py::test_extents_equal_matplotlibs[ConclusionsDashboard]",
-    "tests/test_redraw_caches.py::test_extents_equal_matplotlibs[DesignMapDashboard]",
-    "tests/test_redraw_caches.py::test_extents_equal_matplotlibs[HighSpeedDashboard]",
-    "tests/test_redraw_caches.py::test_extents_equal_matplotlibs[PassageDashboard]",
-    "tests/test_redraw_caches.py::test_extents_equal_matplotlibs[RandomTrackDashboard]",
+    "tests/test_blit_savefig.py::test_a_savefig_is_matplotlibs_own[AcceptabilityDashboard]",
 }
 
 
@@ -153,13 +148,14 @@ def _every_dashboard():
     """Every dashboard of the notebooks, as (name, maker); the design map on a small grid."""
     from railnb.dashboards.acceptability import AcceptabilityDashboard
     from railnb.dashboards.design_map import DesignMapDashboard
+    from railnb.dashboards.model_ladder import ModelLadderDashboard
     from railnb.dashboards.passage import PassageDashboard
     from railnb.dashboards.random_track import RandomTrackDashboard
 
     makers = [(cls.__name__, cls) for cls in _paper_dashboards()]
     makers += [("DesignMapDashboard", lambda: DesignMapDashboard(cells=120)),
                ("PassageDashboard", PassageDashboard), ("RandomTrackDashboard", RandomTrackDashboard),
-               ("AcceptabilityDashboard", AcceptabilityDashboard)]
+               ("ModelLadderDashboard", ModelLadderDashboard), ("AcceptabilityDashboard", AcceptabilityDashboard)]
     return makers
 
 
@@ -189,21 +185,21 @@ def dashboard_to_read(request):
 
 @pytest.fixture(params=EVERY_DASHBOARD)
 def any_dashboard(request):
-    """Each dashboard of notebooks 01–08 and 10, freshly built: for a test that moves its
+    """Each dashboard of notebooks 01–10, freshly built: for a test that moves its
     controls or resizes it."""
     yield from _built(dict(_every_dashboard())[request.param])
 
 
 @pytest.fixture(scope="module", params=EVERY_DASHBOARD)
 def any_dashboard_to_read(request):
-    """Each dashboard of notebooks 01–08 and 10, built once per module, for tests that only
+    """Each dashboard of notebooks 01–10, built once per module, for tests that only
     read it (a test that sets a control or resizes the figure takes ``any_dashboard``)."""
     yield from _built(dict(_every_dashboard())[request.param])
 
 
 @pytest.fixture(params=EVERY_DASHBOARD)
 def make_dashboard(request):
-    """A maker of each dashboard of notebooks 01–08, for a test that must watch it being built;
+    """A maker of each dashboard of notebooks 01–10, for a test that must watch it being built;
     the figures it made are closed afterwards."""
     made = []
 

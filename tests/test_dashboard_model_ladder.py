@@ -52,11 +52,10 @@ def live_data(d):
         np.asarray(d.speed_line.get_xdata(), float).copy(), np.asarray(d.dip_line.get_ydata(), float).copy()]
 
 
-def test_first_control_is_the_speed_and_sliders_have_units(dash):
+def test_first_control_is_the_speed(dash):
+    """(Units and bounds of every slider: tests/test_dashboards.py, as for every dashboard.)"""
     first = next(iter(dash.controls.values()))
     assert "km/h" in first.description
-    for name, c in dash.controls.items():
-        assert "[" in c.description and c.min < c.max and c.min <= c.value <= c.max, name
     # m₀ stays above the rail's own mass: from_case needs a positive sleeper mass
     assert dash.controls["m0"].min > interaction.UIC60_MASS
 

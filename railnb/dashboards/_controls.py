@@ -29,6 +29,7 @@ __all__ = [
     "defect_sliders",
     "layer_sliders",
     "mass_sliders",
+    "m_nsm_slider",
     "wheel_load_slider",
     "m0_slider",
     "stiffness_mass_sliders",
@@ -103,12 +104,14 @@ def m0_slider(case=CASE_STUDY):
     return slider("track mass m₀ [kg/m]", case.m0, 0.0, 1000.0, 1.0, ".0f")
 
 
+def m_nsm_slider(case=CASE_STUDY):
+    """The non-suspended mass m_NSM [t]."""
+    return slider("unsprung mass m_NSM [t]", units.kg_to_tonne(case.m_nsm), 0.3, 3.0, 0.01, ".2f")
+
+
 def mass_sliders(case=CASE_STUDY):
     """The non-suspended mass [t] and the track mass per metre m₀ [kg/m]."""
-    return {
-        "m_nsm": slider("unsprung mass m_NSM [t]", units.kg_to_tonne(case.m_nsm), 0.3, 3.0, 0.01, ".2f"),
-        "m0": m0_slider(case),
-    }
+    return {"m_nsm": m_nsm_slider(case), "m0": m0_slider(case)}
 
 
 def track_state(values, case=CASE_STUDY):

@@ -69,7 +69,7 @@ from ..presets import CASE_STUDY, LAYER_NAMES
 from . import _background, _ladder_runs
 from ._background import Background
 from ._base import Dashboard, Memo, slider
-from ._controls import defect_sliders, fmt, layer_sliders, mass_sliders, wheel_load_slider
+from ._controls import defect_sliders, fmt, layer_sliders, m_nsm_slider, wheel_load_slider
 
 __all__ = [
     "ModelLadderDashboard",
@@ -163,12 +163,11 @@ class ModelLadderDashboard(Dashboard):
     def __init__(self, case=CASE_STUDY, *, release_delay=RELEASE_DELAY, background=True):
         self.case = case
         self.release_delay = float(release_delay)
-        masses = mass_sliders(case)
         rail = interaction.DiscreteTrack.from_case(case).rail_mass
         self.controls = {
             **defect_sliders(),
             **layer_sliders(case),
-            "m_nsm": masses["m_nsm"],
+            "m_nsm": m_nsm_slider(case),
             # m₀ above the rail's own mass: the rest is the sleeper's share (from_case)
             "m0": slider("track mass m₀ [kg/m]", case.m0, math.ceil(rail) + 5.0, 1000.0, 1.0, ".0f"),
             "Q": wheel_load_slider(case),
@@ -378,8 +377,8 @@ class ModelLadderDashboard(Dashboard):
         # the dip's shape along the bottom of the top axes (not to scale), its ends below
         (self.dip_line,) = ax.plot([np.nan], [np.nan], color="0.55", lw=1.2,
                                    transform=ax.get_xaxis_transform(), label="the dip η(x) (shape)")
-        (self.dip_ends,) = sa.plot([np.nan], [np.nan], ":", color="0.55", lw=1.0,
-                                   transform=sa.get_xaxis_transform())
+        # the dip's two ends, full height: where it starts (0) and ends (λ)
+        self.dip_ends = [sa.axvline(0.0, ls=":", color="0.55", lw=1.0) for _ in range(2)]
         nan = np.full(2, np.nan)
         # the beam model's flights, full height: one rectangle per flight (a PolyCollection,
         # whose vertices every Matplotlib from 3.8 lets one set)
@@ -435,11 +434,11 @@ class ModelLadderDashboard(Dashboard):
 
     def animated_artists(self):
         # The beam model's curves too, although they change only with a result (and between
-        # current and faint): static, they would need their two axes drawn again on the first
+        # current and faint): static, they would need the whole figure drawn again on the first
         # key step after every rest, many times a blit's cost (`python -m benchmarks.model_ladder`:
-        # benchmarks/results/model_ladder.md, axes_redrawn against blit_only).
+        # benchmarks/results/model_ladder.md, full_draw against blit_only).
         return [self.flight, self.beam_contact, self.beam_seat, self.beam_seat_dots,
-                self.dip_line, self.dip_ends, self.paper_contact, self.paper_track, self.paper_seat, self.speed_band,
+                self.dip_line, *self.dip_ends, self.paper_contact, self.paper_track, self.paper_seat, self.speed_band,
                 self.speed_line,
                 self.winkler_under, self.winkler_peak, self.beam_deflection]
 
@@ -448,12 +447,13 @@ class ModelLadderDashboard(Dashboard):
         lam, s = st["wavelength"], st["s"]
         shape = np.where((s >= 0) & (s <= lam), 0.5 * (1 - np.cos(2 * np.pi * s / lam)), 0.0)  # η/α
         self.dip_line.set_data(s, 0.17 - 0.14 * shape)
-        self.dip_ends.set_data([0.0, 0.0, np.nan, lam, lam], [0.0, 1.0, np.nan, 0.0, 1.0])
+        for end, x in zip(self.dip_ends, (0.0, lam)):
+            end.set_xdata([x, x])
         self.paper_contact.set_data(s, st["contact"] / 1e3)
         self.paper_track.set_data(s, st["track_force"] / 1e3)
         self.paper_seat.set_data(s, st["sleeper"] / 1e3)
         # x from 1 m before the dip to 3 m after it, with hysteresis: a wavelength move then
-        # mostly blits (a change of the limits redraws both axes on the left)
+        # mostly blits (a change of the limits draws the whole figure)
         self.fit_limits(self.ax, -SHOWN_BEFORE, lam + AFTER, axis="x", pad=0.0, slack=0.6, headroom=0.3)
 
         beam, current = self.beam, self.beam_is_current()
@@ -478,7 +478,7 @@ class ModelLadderDashboard(Dashboard):
         if cmp is not None:
             self.beam_deflection.set_data([st["speed_ratio"]], [cmp["deflection_ratio"]])
         else:
-            self.beam_deflection.set_data([np.nan], [np.nan])
+            self.beam_deflection.set_data([], [])  # no current result: nothing to show
         self._warn(st, cmp)
         self._readout(st, cmp)
 
@@ -496,7 +496,7 @@ class ModelLadderDashboard(Dashboard):
             self.beam_seat_dots.set_data(inside, np.interp(inside, d.s, d.rail_seat_force) / 1e3)
         else:
             for line in (self.beam_contact, self.beam_seat, self.beam_seat_dots):
-                line.set_data([np.nan], [np.nan])
+                line.set_data([], [])
             self.flight.set_verts([])
         alpha = 1.0 if current else 0.3
         for line in (self.beam_contact, self.beam_seat, self.beam_seat_dots):
