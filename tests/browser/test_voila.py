@@ -3,13 +3,16 @@ the dashboard fits the page on a laptop's and a desktop's screen; the export but
 the files to the browser of the person using the app, and write nothing on the server.
 
 One Voilà server serves a copy of ``notebooks/`` in tree mode for the session (conftest.py);
-Voilà runs a notebook on load (``/voila/render/<name>``), once for all the tests of it.
-Screenshots of each rendered dashboard are saved under ``test-artifacts/voila-<name>*.png``.
+Voilà runs a notebook on load (``/voila/render/<name>``), once for all the tests of it, these
+included: notebook 09's slider release recomputes the beam model, its busy state shown and
+cleared; notebook 10's verdict table follows a dragged slider and a drop-down. Screenshots of
+each rendered dashboard are saved under ``test-artifacts/voila-<name>*.png``.
 """
 
 from __future__ import annotations
 
 import re
+import time
 from types import SimpleNamespace
 
 import pytest
@@ -28,10 +31,14 @@ from .conftest import (
     layout_problems,
     new_page,
     notebook_code,
+    drag_slider,
     notebook_names,
+    readout_text,
     safe_name,
     save_failure,
     screenshot_dashboard,
+    wait_canvas_changed,
+    wait_canvas_stable,
     wait_figures_fitted,
 )
 
@@ -177,3 +184,142 @@ def test_landing_page_links_every_section(page, voila_server):
     else:
         target.locator(".jp-Cell").first.wait_for(state="attached", timeout=60_000)
     assert_no_errors(target, f"{first} in Voilà, opened from {LANDING}")
+
+
+# --------------------------------------------------------------------------------------------
+# Notebook 09: a slider release recomputes the beam model; the busy state shows, then clears
+# --------------------------------------------------------------------------------------------
+
+LADDER = "09_where_the_model_holds.ipynb"
+RESULT_TIMEOUT = 120_000  # ms: the release delay, the two worker runs (their first start imports railnb)
+_STATUS = ".railnb-beam-status"
+_STATUS_TEXT_JS = f"() => (document.querySelector('{_STATUS}') || {{}}).innerText || ''"
+# Record every text the status line shows from now on (ipywidgets rewrites its content).
+_WATCH_JS = f"""
+() => {{
+  const el = document.querySelector('{_STATUS}');
+  window.__railnbBeam = [el.innerText];
+  new MutationObserver(() => window.__railnbBeam.push(el.innerText))
+    .observe(el, {{subtree: true, childList: true, characterData: true}});
+}}
+"""
+
+
+def _ratio(text: str) -> str | None:
+    match = re.search(r"ratio paper/beam\s*([0-9.]+)", text)
+    return match.group(1) if match else None
+
+
+@pytest.mark.skipif(not (NOTEBOOKS / LADDER).exists(), reason=f"no notebooks/{LADDER}")
+@pytest.mark.parametrize("voila_app", [LADDER], indirect=True)
+def test_release_recomputes_the_beam_model_and_the_busy_state_clears(app):
+    """The status line (``.railnb-beam-status``) through the whole cycle, as a user sees it:
+    up to date → waiting / computing → up to date, the beam model's numbers in the read-out
+    changed and the figure redrawn. (The page may have been used by the tests above.)"""
+    page, body = app.page, app.body
+    page.locator(_STATUS).first.wait_for(state="visible", timeout=60_000)
+    page.wait_for_function(f"() => ({_STATUS_TEXT_JS})().includes('up to date')", timeout=RESULT_TIMEOUT)
+    assert_no_errors(page, f"{LADDER} in Voilà")
+    canvas = body.locator(".jupyter-matplotlib-figure canvas").first
+    canvas.wait_for(state="visible", timeout=60_000)
+    before_img = wait_canvas_stable(canvas)
+    readout = body.locator(".widget-html", has_text="ratio paper/beam").first
+    ratio_before = _ratio(readout.inner_text())
+    assert ratio_before, "the read-out shows no ratio of the paper's model to the beam model"
+
+    page.evaluate(_WATCH_JS)
+    slider = body.locator(".widget-slider", has_text="speed V [km/h]").first
+    r0, r1 = drag_slider(page, slider)
+    assert r1 != r0, f"dragging the speed slider left its readout at {r0!r}"
+    # The paper's curve follows at once; the beam model waits for the release, then computes.
+    assert wait_canvas_changed(canvas, before_img) is not None, "the figure did not follow the drag"
+    page.wait_for_function("() => window.__railnbBeam.some((t) => /computing/.test(t))", timeout=RESULT_TIMEOUT)
+    page.wait_for_function(f"() => ({_STATUS_TEXT_JS})().includes('up to date')", timeout=RESULT_TIMEOUT)
+    seen = page.evaluate("window.__railnbBeam")
+    busy = [t for t in seen if re.search(r"waiting|computing", t)]
+    assert busy, f"the status line never showed the busy state: {seen}"
+    assert seen.index(busy[0]) < len(seen) - 1 and "up to date" in seen[-1], seen
+
+    # the beam model's numbers are those of the new speed: the ratio was recomputed
+    page.wait_for_function(
+        "(old) => { const el = [...document.querySelectorAll('.widget-html')].find("
+        "(e) => e.innerText.includes('ratio paper/beam')); "
+        "if (!el) return false; const m = el.innerText.match(/ratio paper\\/beam\\s*([0-9.]+)/); "
+        "return !!m && m[1] !== old; }", arg=ratio_before, timeout=30_000)
+    assert_no_errors(page, f"{LADDER} in Voilà, after a slider release")
+
+
+# --------------------------------------------------------------------------------------------
+# Notebook 10: the verdict table follows a dragged slider and a drop-down
+# --------------------------------------------------------------------------------------------
+
+ACCEPTABILITY = "10_is_this_defect_acceptable.ipynb"
+_LIVE_TABLE_JS = r"""
+() => {
+  const table = document.querySelector(".railnb-verdicts-live table.railnb-verdicts");
+  return table ? table.innerText : null;
+}
+"""
+
+
+def live_table(page):
+    """The text of the dashboard's verdict table (None while the widget is being rendered again)."""
+    return page.evaluate(_LIVE_TABLE_JS)
+
+
+def wait_table(page, done, timeout: float = 90.0):
+    """Poll until the live verdict table's text satisfies ``done`` (the kernel computes, then
+    the browser renders the widget's new value); the last text seen."""
+    deadline = time.monotonic() + timeout
+    text = live_table(page)
+    while (text is None or not done(text)) and time.monotonic() < deadline:
+        time.sleep(0.25)
+        text = live_table(page)
+    return text
+
+
+def drag_to_end(page, slider, end: str) -> str:
+    """Drag the slider's handle past the ``end`` ("left" or "right") of its track, in small
+    steps; its read-out after."""
+    handle = slider.locator(".noUi-handle").first
+    track = slider.locator(".noUi-target, .slider").first
+    handle.hover()
+    hb, tb = handle.bounding_box(), track.bounding_box()
+    x, y = hb["x"] + hb["width"] / 2, hb["y"] + hb["height"] / 2
+    page.mouse.move(x, y)
+    page.mouse.down()
+    page.mouse.move(tb["x"] - 20 if end == "left" else tb["x"] + tb["width"] + 20, y, steps=12)
+    page.mouse.up()
+    return readout_text(slider)
+
+
+@pytest.mark.skipif(not (NOTEBOOKS / ACCEPTABILITY).exists(), reason=f"no notebooks/{ACCEPTABILITY}")
+@pytest.mark.parametrize("voila_app", [ACCEPTABILITY], indirect=True)
+def test_a_slider_move_updates_the_verdict_table(app):
+    """The defect's sagitta dragged to the start of its range passes every criterion; dragged
+    to the end, past the allowable sagitta, a criterion fails, and the table under the figure
+    follows each time. Then another vehicle from the drop-down: the table follows again.
+    (The tests above may have moved the first slider: the start is set here.)"""
+    page = app.page
+    live = page.locator(".railnb-verdicts-live").first  # the dashboard's table, not the worked number's
+    live.locator("table.railnb-verdicts").first.wait_for(state="visible", timeout=120_000)
+    assert_no_errors(page, f"{ACCEPTABILITY} in Voilà")
+    slider = page.locator(".widget-slider").filter(has_text="defect sagitta").first
+
+    start = drag_to_end(page, slider, "left")
+    small = wait_table(page, lambda t: "EN 14363" in t and "fail" not in t)
+    assert "EN 14363" in small and "fail" not in small, f"sagitta {start}: {small}"
+
+    end = drag_to_end(page, slider, "right")
+    assert end != start, "the sagitta slider did not move"
+    large = wait_table(page, lambda t: "fail" in t)
+    assert "fail" in large, f"sagitta {end}: the verdict table did not follow the slider: {large}"
+    assert "not acceptable" in live.inner_text()
+    live.screenshot(path=str(artifact_path("voila-acceptability-verdicts-after-drag.png")))  # the table in it is new
+
+    # a drop-down: another vehicle, another verdict
+    vehicle = page.locator(".widget-dropdown").filter(has_text="vehicle").first.locator("select")
+    vehicle.select_option(label="tram")
+    again = wait_table(page, lambda t: t != large)
+    assert again != large, "the verdict table did not follow the vehicle drop-down"
+    assert_no_errors(page, f"{ACCEPTABILITY} in Voilà, after the moves")
