@@ -39,12 +39,14 @@ FLOORED = ("numpy", "scipy", "pandas", "matplotlib", "ipywidgets", "ipympl", "an
 #: The test tools, at their versions in environment.txt.
 TOOLS = ("pytest", "hypothesis")
 #: The core and the dashboards: not the browser tests and the notebooks (JupyterLab), nor the
-#: benchmark suites (tools of the pinned environment, not part of what railnb promises), nor
-#: the optional dask cluster, whose floor is its pinned version (tested in the main run).
+#: benchmark suites nor pytest-xdist's grouping of the tests (tools of the pinned environment,
+#: not part of what railnb promises), nor the optional dask cluster, whose floor is its pinned
+#: version (tested in the main run).
 TESTS = ["railnb", "tests", "--ignore=tests/browser", "--ignore-glob=tests/test_benchmarks*.py",
          "--deselect=tests/test_model_comparison.py::test_increment_map_on_a_dask_cluster",
          "--deselect=tests/test_recording_screening.py::test_many_files_on_a_dask_cluster_give_the_same_table",
-         "--deselect=tests/test_recording_growth.py::test_a_network_on_a_dask_cluster_gives_the_same_table"]
+         "--deselect=tests/test_recording_growth.py::test_a_network_on_a_dask_cluster_gives_the_same_table",
+         "--deselect=tests/test_repository.py::test_each_notebooks_browser_tests_are_one_group_to_pytest_xdist"]
 PYTEST = ["-p", "no:cacheprovider", "-o", "addopts=--doctest-modules", "-W", "ignore::DeprecationWarning"]
 
 
