@@ -149,7 +149,7 @@ def markdown(result):
 
 
 def main(argv=None):
-    from .report import load_average, machine, machine_line
+    from .report import load_average, machine, publish, summary
 
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--quick", action="store_true")
@@ -162,12 +162,7 @@ def main(argv=None):
     m["load_average_end"] = load_average()
     if args.json:
         print(json.dumps(result, indent=1, default=float))
-    text = (f"# benchmarks/model_ladder.py\n\n`python -m benchmarks.model_ladder{' --quick' if args.quick else ''}`: "
-            f"{machine_line(m)}\n\n{markdown(result)}\n")
-    print(text)
-    if args.out is not None:
-        args.out.parent.mkdir(parents=True, exist_ok=True)
-        args.out.write_text(text, encoding="utf-8")
+    publish(summary("model_ladder", args.quick, m, markdown(result)), args.out)
     return result
 
 

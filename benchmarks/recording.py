@@ -281,7 +281,7 @@ RESULTS = Path(__file__).resolve().parent / "results" / "recording.md"
 
 
 def main(argv=None):
-    from .report import load_average, machine, machine_line
+    from .report import load_average, machine, publish, summary
 
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--quick", action="store_true", help="5 km, two repetitions: a smoke run")
@@ -293,12 +293,7 @@ def main(argv=None):
     m["load_average_end"] = load_average()
     import pandas as pd
 
-    text = (f"# benchmarks/recording.py\n\n`python -m benchmarks.recording{' --quick' if args.quick else ''}`: "
-            f"{machine_line(m)}; pandas {pd.__version__}\n\n{markdown(result)}\n")
-    print(text)
-    if args.out is not None:
-        args.out.parent.mkdir(parents=True, exist_ok=True)
-        args.out.write_text(text, encoding="utf-8")
+    publish(summary("recording", args.quick, m, markdown(result), f"; pandas {pd.__version__}"), args.out)
     return result
 
 

@@ -100,6 +100,21 @@ def machine_line(m):
     return f"{text}; {load}"
 
 
+def summary(module, quick, m, body, versions=""):
+    """The Markdown summary of ``benchmarks/<module>.py``: its command, the machine ``m``
+    (:func:`machine`, ``versions`` after it), then ``body``."""
+    return (f"# benchmarks/{module}.py\n\n`python -m benchmarks.{module}{' --quick' if quick else ''}`: "
+            f"{machine_line(m)}{versions}\n\n{body}\n")
+
+
+def publish(text, out):
+    """Print ``text``, and write it to the file ``out`` (its folder made) unless that is None."""
+    print(text)
+    if out is not None:
+        out.parent.mkdir(parents=True, exist_ok=True)
+        out.write_text(text, encoding="utf-8")
+
+
 def _banner(report):
     """What kind of run this was, after the command: nothing for a full run."""
     if report["complete"]:
