@@ -11,7 +11,8 @@ what lies under it changed.
 A :class:`~railnb.dashboards._base.Dashboard` owns one (``Dashboard.blit``) and counts how each
 move was shown. Measured where a person feels it, against a kernel with ``RAILNB_PLAIN_LEGENDS=1``
 (the legends drawn again over every blit; read when a dashboard is built), the legends' pixels
-save 37–70 ms a key step (``benchmarks/results/browser/blit_extras.md``). The same run measured
+save 37–70 ms a key step by the wall clock, 43–72 ms of kernel CPU (medians over the sliders of
+notebooks 06, 08, 09: ``benchmarks/results/browser/blit_extras.md``). The same run measured
 the axes whose limits changed redrawn in place instead of the whole figure: 0.2–1.3 ms of kernel
 CPU a key step, under the 10 ms an optimisation must save, so that was removed.
 """
