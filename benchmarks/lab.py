@@ -369,7 +369,12 @@ def open_notebook(page, server: Server, name: str) -> None:
     """Open ``name`` in JupyterLab, wait for its kernel to be idle, fold the file browser away
     (a click on its open tab, as one does to give a dashboard room)."""
     page.goto(server.url(f"/lab/tree/{name}", reset=""), wait_until="domcontentloaded")
-    page.wait_for_selector(".jp-NotebookPanel .jp-Notebook", timeout=KERNEL_TIMEOUT)
+    _ready(page)
+
+
+def _ready(page) -> None:
+    """The notebook just opened is shown, its kernel idle; the file browser folded away."""
+    page.wait_for_selector(".jp-NotebookPanel:not(.lm-mod-hidden) .jp-Notebook", timeout=KERNEL_TIMEOUT)
     page.wait_for_function(_KERNEL_IDLE_JS, timeout=KERNEL_TIMEOUT, polling=200)
     show_file_browser(page, False)
 
@@ -377,13 +382,16 @@ def open_notebook(page, server: Server, name: str) -> None:
 def open_lab(page, server: Server) -> None:
     """Open JupyterLab itself (no document), its layout reset; wait until its menus are there."""
     page.goto(server.url("/lab", reset=""), wait_until="domcontentloaded")
-    page.locator(".lm-MenuBar-item", has=page.locator(".lm-MenuBar-itemLabel", has_text="File")).first.wait_for(
-        timeout=KERNEL_TIMEOUT)
+    _menu_bar_item(page, "File").wait_for(timeout=KERNEL_TIMEOUT)
+
+
+def _menu_bar_item(page, menu: str):
+    return page.locator(".lm-MenuBar-item", has=page.locator(".lm-MenuBar-itemLabel", has_text=menu)).first
 
 
 def _menu(page, menu: str, item: str) -> None:
     """Click ``menu`` ▸ ``item`` in the menu bar, as a person would."""
-    page.locator(".lm-MenuBar-item", has=page.locator(".lm-MenuBar-itemLabel", has_text=menu)).first.click()
+    _menu_bar_item(page, menu).click()
     page.locator(".lm-Menu .lm-Menu-item", has=page.locator(f".lm-Menu-itemLabel:text-is('{item}')")).first.click()
 
 
@@ -394,9 +402,7 @@ def open_from_path(page, name: str) -> None:
     dialog = page.locator(".jp-Dialog").first
     dialog.locator("input").first.fill(name)
     dialog.locator(".jp-Dialog-footer .jp-mod-accept").first.click()
-    page.wait_for_selector(".jp-NotebookPanel:not(.lm-mod-hidden) .jp-Notebook", timeout=KERNEL_TIMEOUT)
-    page.wait_for_function(_KERNEL_IDLE_JS, timeout=KERNEL_TIMEOUT, polling=200)
-    show_file_browser(page, False)
+    _ready(page)
 
 
 def close_notebook(page) -> None:
@@ -426,9 +432,7 @@ def show_file_browser(page, shown: bool) -> None:
 def run_all_cells(page) -> None:
     """Run ▸ Run All Cells, through the menu bar, as a person would; wait until it is done."""
     page.evaluate(_BLANK_PROMPTS_JS)
-    page.locator(".lm-MenuBar-item", has=page.locator(".lm-MenuBar-itemLabel", has_text="Run")).first.click()
-    item = page.locator(".lm-Menu .lm-Menu-item", has=page.locator(".lm-Menu-itemLabel:text-is('Run All Cells')"))
-    item.first.click()
+    _menu(page, "Run", "Run All Cells")
     page.wait_for_function(_RUN_DONE_JS, timeout=RUN_TIMEOUT, polling=250)
     dialog = page.locator(".jp-Dialog")
     assert dialog.count() == 0, "a dialog is open after Run All Cells: " + dialog.first.inner_text()
