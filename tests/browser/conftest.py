@@ -207,27 +207,53 @@ def assert_no_errors(page, where: str) -> None:
 
 
 def canvas_bytes(canvas) -> bytes:
+    """A PNG of the canvas as shown (for a picture to keep; to compare, :func:`canvas_pixels`)."""
     return canvas.screenshot(animations="disabled", caret="hide", timeout=30_000)
 
 
-def wait_canvas_stable(canvas, timeout: float = 20.0) -> bytes:
-    """The canvas screenshot once two consecutive ones agree (ipympl draws asynchronously)."""
+# The pixels of a canvas as ipympl drew them, in a few bytes: its size and two 32-bit hashes of
+# its RGBA words (FNV-1a and a multiplicative one). Reading them back in the page took 41-48 ms
+# for notebook 09's 1200 x 700 figure, where a screenshot of it through Playwright took 158-268
+# ms; Chromium then notes in the console that a canvas read often is faster with its
+# willReadFrequently attribute.
+_CANVAS_PIXELS_JS = r"""
+(canvas) => {
+  const d = canvas.getContext("2d").getImageData(0, 0, canvas.width, canvas.height).data;
+  const u = new Uint32Array(d.buffer, d.byteOffset, d.byteLength >> 2);
+  let a = 0x811c9dc5, b = 0x01000193;
+  for (let i = 0; i < u.length; i++) {
+    a = Math.imul(a ^ u[i], 16777619);
+    b = Math.imul(b + u[i], 2654435761) ^ (b >>> 13);
+  }
+  return `${canvas.width}x${canvas.height}:${(a >>> 0).toString(16)}:${(b >>> 0).toString(16)}`;
+}
+"""
+
+
+def canvas_pixels(canvas) -> str:
+    """What the canvas shows, as a short fingerprint of its pixels: equal pixels, equal strings."""
+    return canvas.evaluate(_CANVAS_PIXELS_JS, timeout=30_000)
+
+
+def wait_canvas_stable(canvas, timeout: float = 20.0) -> str:
+    """The canvas's :func:`canvas_pixels` once two taken 0.3 s apart agree (ipympl draws
+    asynchronously)."""
     deadline = time.monotonic() + timeout
-    shot = canvas_bytes(canvas)
+    shot = canvas_pixels(canvas)
     while time.monotonic() < deadline:
         time.sleep(0.3)
-        again = canvas_bytes(canvas)
+        again = canvas_pixels(canvas)
         if again == shot:
             return shot
         shot = again
     return shot
 
 
-def wait_canvas_changed(canvas, before: bytes, timeout: float = 30.0) -> bytes | None:
-    """Poll until the canvas differs from ``before`` (the kernel redraws after the slider)."""
+def wait_canvas_changed(canvas, before: str, timeout: float = 30.0) -> str | None:
+    """Poll until the canvas's pixels differ from ``before`` (the kernel redraws after the slider)."""
     deadline = time.monotonic() + timeout
     while time.monotonic() < deadline:
-        shot = canvas_bytes(canvas)
+        shot = canvas_pixels(canvas)
         if shot != before:
             return shot
         time.sleep(0.25)
@@ -314,7 +340,8 @@ def exercise_dashboard(page, container, label: str) -> dict:
         f"{label}: the first ipympl canvas did not change after the slider moved {r0!r} -> {r1!r}"
     )
     # The frame after the drag is blitted (only the moving artists redrawn): keep it to look at.
-    artifact_path(f"{safe_name(label)}-after-drag.png").write_bytes(wait_canvas_stable(canvas))
+    wait_canvas_stable(canvas)
+    artifact_path(f"{safe_name(label)}-after-drag.png").write_bytes(canvas_bytes(canvas))
     k0, k1 = keyboard_slider(page, slider)
     assert k1 != k0, f"{label}: arrow keys on the focused slider handle left its readout at {k0!r}"
     return {"drag": (r0, r1), "keys": (k0, k1)}
