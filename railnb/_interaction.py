@@ -68,6 +68,7 @@ positive pushes the rail down and the wheel up.
 from __future__ import annotations
 
 import math
+import weakref
 
 import numpy as np
 from scipy import linalg
@@ -504,6 +505,128 @@ def _real_rows(A):
     return out
 
 
+#: How many span set-ups (:func:`_span_setup`) a track keeps: a root-find on the sagitta asks for
+#: one again and again (the same speed, wavelength and run-in; both wheels of an axle share it), a
+#: speed scan for a new one each. Each holds tens of MB (its block matrices most).
+_SETUPS_KEPT = 2
+
+
+class _SpanSetup:
+    """What a run needs before its first step, for one wheel track through a span: the modes
+    kept, the scheme's weights, the modal rows and static residuals at the span's positions,
+    the block matrices (filled as the runs ask for them) and the periodic steady states.
+
+    None of it depends on the profile under the wheel: runs that differ only in the dip's
+    depth share it (:func:`_span_setup` keeps it on the track). Read-only once built, but
+    for its two caches, which only grow."""
+
+    def __init__(self, track, x0, dt, per_span, cut, block):
+        lam = track.lam
+        keep = np.abs(lam) <= (np.inf if cut is None else cut)
+        jq, km = np.nonzero(keep)
+        self.lam_k = lam_k = lam[jq, km]
+        wts = track.weights[jq]
+        self.e_k, self.a0_k, self.a1_k = e_k, a0_k, a1_k = hold_weights(lam_k, dt)
+        self.rot = np.exp(1j * track.q[jq])
+        h = track.spacing / per_span
+        xm = x0 + h * np.arange(per_span + 1)
+        cells = np.floor(xm / track.spacing + 0.5).astype(int) % track.n_spans  # nearest sleeper
+        I, O, S = track.modal_rows(xm, cells, jq, km)
+        O *= wts
+        S *= wts
+        self.static = static = -1.0 / lam_k
+        r = np.empty(xm.size)
+        rs = np.empty(xm.size)
+        for lo in range(0, xm.size, 2048):  # the static Bloch solution, in chunks
+            sl = slice(lo, lo + 2048)
+            fq = track.load_vectors(xm[sl])
+            r[sl] = track.static_compliance(xm[sl], fq)
+            rs[sl] = track.static_seat(xm[sl], cells[sl], fq)
+        r -= (O * I * static).sum(axis=1).real
+        rs -= (S * I * static).sum(axis=1).real
+        self.I, self.O, self.S, self.r, self.rs = I, O, S, r, rs
+        for a in (I, O, S, r, rs):
+            a.flags.writeable = False
+        self.dt, self.per_span, self.block = dt, per_span, block
+        B = block
+        self.epow = epow = e_k[None, :] ** np.arange(B + 1)[:, None]  # (B+1, K)
+        # ζ_i = e^i ζ_0 + Σ_l c_{i,l} I_l P_l with c_{i,l} = [l ≤ i−1] e^{i−1−l} a0 + [1 ≤ l ≤ i] e^{i−l} a1.
+        self.ll = ll = np.arange(B + 1)
+        self.c_last = np.where((ll <= B - 1)[:, None], epow[np.clip(B - 1 - ll, 0, B)] * a0_k, 0.0) + \
+            np.where((ll >= 1)[:, None], epow[np.clip(B - ll, 0, B)] * a1_k, 0.0)
+        ii = np.arange(1, B + 1)[:, None]
+        self.mask0 = ll[None, :] <= ii - 1
+        self.mask1 = (ll[None, :] >= 1) & (ll[None, :] <= ii)
+        # Factorised e^{i−l} = e^{i} e^{−l} where that loses nothing (|Re λ|·BΔt small).
+        self.factor = float(np.max(-lam_k.real, initial=0.0)) * B * dt < 5.0
+        self.einv = 1.0 / epow if self.factor else None
+        self._blocks = {}
+        self._steady = {}
+
+    def tri(self, Orows, Il):
+        """G[i−1, l] = Re Σ_k O_i c_{i,l} I_l, for i = 1..B, l = 0..B."""
+        B, epow, a0_k, a1_k = self.block, self.epow, self.a0_k, self.a1_k
+        if self.factor:
+            X = Orows * epow[:-1]  # O_i e^{i−1}
+            Y = Il * self.einv  # e^{−l} I_l
+            g0 = _real_rows(X) @ (Y * a0_k).view(float).T
+            g1 = _real_rows(X * self.e_k) @ (Y * a1_k).view(float).T
+            return np.where(self.mask0, g0, 0.0) + np.where(self.mask1, g1, 0.0)
+        ll = self.ll
+        G = np.zeros((B, B + 1))
+        for i in range(1, B + 1):
+            c = np.where(self.mask0[i - 1][:, None], epow[np.clip(i - 1 - ll, 0, B)] * a0_k, 0.0) + \
+                np.where(self.mask1[i - 1][:, None], epow[np.clip(i - ll, 0, B)] * a1_k, 0.0)
+            G[i - 1] = (Orows[i - 1] * c * Il).sum(axis=1).real
+        return G
+
+    def block_matrices(self, m0):
+        """The matrices of the block that starts at step ``m0`` of the span (kept)."""
+        if m0 not in self._blocks:
+            B, O, S, I = self.block, self.O, self.S, self.I
+            Oi, Si, Il = O[m0 + 1:m0 + B + 1], S[m0 + 1:m0 + B + 1], I[m0:m0 + B + 1]
+            G = self.tri(Oi, Il)
+            Gs = self.tri(Si, Il)
+            G[np.arange(B), np.arange(1, B + 1)] += self.r[m0 + 1:m0 + B + 1]
+            Gs[np.arange(B), np.arange(1, B + 1)] += self.rs[m0 + 1:m0 + B + 1]
+            # Real forms: Re(F ζ) = F2 · view(ζ), F2 = [Re F, −Im F] interleaved.
+            F2 = _real_rows(Oi * self.epow[1:])
+            Fs2 = _real_rows(Si * self.epow[1:])
+            WT = np.ascontiguousarray((self.c_last * Il).view(float).T)  # (2K, B+1)
+            self._blocks[m0] = (G, np.ascontiguousarray(G.T), G[np.arange(B), np.arange(1, B + 1)].tolist(),
+                                Gs, F2, Fs2, WT)
+        return self._blocks[m0]
+
+    def steady_state(self, Q, kh, wheel):
+        """:func:`periodic_state` for the load ``Q`` (and the wheel ``wheel`` = (mass,
+        suspension), with k_H ``kh``; None for a prescribed load), kept."""
+        key = (Q, kh, wheel)
+        if key not in self._steady:
+            receptance = None if wheel is None else _wheel_receptance(*wheel)
+            self._steady[key] = periodic_state(self.I, self.O, self.r, self.lam_k, self.rot, self.per_span, Q, kh,
+                                               receptance, self.dt)
+        return self._steady[key]
+
+
+#: The set-ups kept, per track: beside the track, not on it, so that a track sent to another
+#: process (a pool, a dask cluster) does not carry them along, and they go with it.
+_SETUPS = weakref.WeakKeyDictionary()
+
+
+def _span_setup(track, x0, dt, per_span, cut, block):
+    """The :class:`_SpanSetup` of these settings, kept for ``track`` (the last
+    :data:`_SETUPS_KEPT` of them): a root-find's runs differ only in the dip's depth."""
+    kept = _SETUPS.setdefault(track, {})
+    key = (float(x0), float(dt), int(per_span), None if cut is None else float(cut), int(block))
+    setup = kept.pop(key, None)
+    if setup is None:
+        setup = _SpanSetup(track, x0, dt, per_span, cut, block)
+    kept[key] = setup  # the most recently used last
+    while len(kept) > _SETUPS_KEPT:
+        kept.pop(next(iter(kept)))
+    return setup
+
+
 def simulate(track, x0, dt, per_span, n_steps, profile_w, *, force=None, wheel=None,
              hertz=None, load=0.0, linear=False, cut=None, block=32, steady=True):
     """Run the loop over ``n_steps`` steps of ``dt``, the wheel starting at ring position
@@ -520,79 +643,16 @@ def simulate(track, x0, dt, per_span, n_steps, profile_w, *, force=None, wheel=N
     ``block`` steps the rail deflection under the wheel is affine in the block's contact
     forces: a free part from the state at the block's start (one matrix–vector product)
     plus a lower-triangular matrix on the forces, both computed once per block position
-    within the span; only scalars are stepped one by one.
+    within the span; only scalars are stepped one by one. All of that, and the periodic
+    steady state, depends on the settings but not on ``profile_w``, and is kept on the
+    track (:func:`_span_setup`).
     """
     assert per_span % block == 0
-    lam = track.lam
-    keep = np.abs(lam) <= (np.inf if cut is None else cut)
-    jq, km = np.nonzero(keep)
-    lam_k = lam[jq, km]
-    wts = track.weights[jq]
-    e_k, a0_k, a1_k = hold_weights(lam_k, dt)
-    inp = track.inp[jq, km, :]  # (K, d)
-    out_u = track.out_u[jq, :, km]  # (K, d)
-    rot = np.exp(1j * track.q[jq])
-    h = track.spacing / per_span
-    xm = x0 + h * np.arange(per_span + 1)
-    cells = np.floor(xm / track.spacing + 0.5).astype(int) % track.n_spans  # nearest sleeper
-    I, O, S = track.modal_rows(xm, cells, jq, km)
-    O *= wts
-    S *= wts
-    static = -1.0 / lam_k
-    r = np.empty(xm.size)
-    rs = np.empty(xm.size)
-    for lo in range(0, xm.size, 2048):  # the static Bloch solution, in chunks
-        sl = slice(lo, lo + 2048)
-        fq = track.load_vectors(xm[sl])
-        r[sl] = track.static_compliance(xm[sl], fq)
-        rs[sl] = track.static_seat(xm[sl], cells[sl], fq)
-    r -= (O * I * static).sum(axis=1).real
-    rs -= (S * I * static).sum(axis=1).real
+    setup = _span_setup(track, x0, dt, per_span, cut, block)
+    I, O, S, r, rs = setup.I, setup.O, setup.S, setup.r, setup.rs
+    rot, static, epow = setup.rot, setup.static, setup.epow
+    block_matrices = setup.block_matrices
     B = block
-    epow = e_k[None, :] ** np.arange(B + 1)[:, None]  # (B+1, K)
-    # ζ_i = e^i ζ_0 + Σ_l c_{i,l} I_l P_l with c_{i,l} = [l ≤ i−1] e^{i−1−l} a0 + [1 ≤ l ≤ i] e^{i−l} a1.
-    ll = np.arange(B + 1)
-    c_last = np.where((ll <= B - 1)[:, None], epow[np.clip(B - 1 - ll, 0, B)] * a0_k, 0.0) + \
-        np.where((ll >= 1)[:, None], epow[np.clip(B - ll, 0, B)] * a1_k, 0.0)
-    ii = np.arange(1, B + 1)[:, None]
-    mask0 = ll[None, :] <= ii - 1
-    mask1 = (ll[None, :] >= 1) & (ll[None, :] <= ii)
-    # Factorised e^{i−l} = e^{i} e^{−l} where that loses nothing (|Re λ|·BΔt small).
-    factor = float(np.max(-lam_k.real, initial=0.0)) * B * dt < 5.0
-    if factor:
-        einv = 1.0 / epow
-    cache = {}
-
-    def tri(Orows, Il):
-        """G[i−1, l] = Re Σ_k O_i c_{i,l} I_l, for i = 1..B, l = 0..B."""
-        if factor:
-            X = Orows * epow[:-1]  # O_i e^{i−1}
-            Y = Il * einv  # e^{−l} I_l
-            g0 = _real_rows(X) @ (Y * a0_k).view(float).T
-            g1 = _real_rows(X * e_k) @ (Y * a1_k).view(float).T
-            return np.where(mask0, g0, 0.0) + np.where(mask1, g1, 0.0)
-        G = np.zeros((B, B + 1))
-        for i in range(1, B + 1):
-            c = np.where(mask0[i - 1][:, None], epow[np.clip(i - 1 - ll, 0, B)] * a0_k, 0.0) + \
-                np.where(mask1[i - 1][:, None], epow[np.clip(i - ll, 0, B)] * a1_k, 0.0)
-            G[i - 1] = (Orows[i - 1] * c * Il).sum(axis=1).real
-        return G
-
-    def block_matrices(m0):
-        if m0 not in cache:
-            Oi, Si, Il = O[m0 + 1:m0 + B + 1], S[m0 + 1:m0 + B + 1], I[m0:m0 + B + 1]
-            G = tri(Oi, Il)
-            Gs = tri(Si, Il)
-            G[np.arange(B), np.arange(1, B + 1)] += r[m0 + 1:m0 + B + 1]
-            Gs[np.arange(B), np.arange(1, B + 1)] += rs[m0 + 1:m0 + B + 1]
-            # Real forms: Re(F ζ) = F2 · view(ζ), F2 = [Re F, −Im F] interleaved.
-            F2 = _real_rows(Oi * epow[1:])
-            Fs2 = _real_rows(Si * epow[1:])
-            WT = np.ascontiguousarray((c_last * Il).view(float).T)  # (2K, B+1)
-            cache[m0] = (G, np.ascontiguousarray(G.T), G[np.arange(B), np.arange(1, B + 1)].tolist(),
-                         Gs, F2, Fs2, WT)
-        return cache[m0]
-
     n_blocks = -(-(n_steps - 1) // B)
     total = n_blocks * B + 1
     P = np.zeros(total)
@@ -619,12 +679,12 @@ def simulate(track, x0, dt, per_span, n_steps, profile_w, *, force=None, wheel=N
         (p00, p01), (p10, p11) = phi[0][:2], phi[1][:2]
         a0u, a0v = g0[0], g0[1]
         cqu, cqv = gq[0] * Q, gq[1] * Q
-        receptance = _wheel_receptance(mass, suspension)
     else:
         Q = float(forced[0])
-        kh, receptance = None, None
+        kh = None
     if steady:
-        zeta, P0, u_harm = periodic_state(I, O, r, lam_k, rot, per_span, Q, kh, receptance, dt)
+        zeta, P0, u_harm = setup.steady_state(Q, kh, None if force is not None else (mass, suspension))
+        zeta = zeta.copy()  # the loop carries it on in place
     else:
         zeta, P0, u_harm = I[0] * (Q * static), Q, None
     z[0] = float((O[0] @ zeta).real + r[0] * P0)

@@ -602,3 +602,27 @@ def test_refuses_elements_too_coarse_and_speeds_near_critical(case_track, wheel)
         interaction.run(case_track, wheel, 800.0, interaction.cosine_dip(5.35, 1e-3))
     with pytest.raises(ValueError, match=r"speed \[m/s\] must be at least .*moving_load"):
         interaction.run(case_track, wheel, 0.5, interaction.cosine_dip(5.35, 1e-3))
+
+
+def test_runs_that_share_a_span_set_up_give_what_a_fresh_track_gives(wheel):
+    """A root-find's runs differ only in the dip's depth, and share everything a run computes
+    before its first step (``_interaction._span_setup``): the shared set-up changes no bit of
+    a run, and is not sent along with the track to another process."""
+    import pickle
+
+    speed, lam = 200 / 3.6, 3.0
+    shared = interaction.DiscreteTrack.from_case(CASE_STUDY)
+    size = len(pickle.dumps(shared._bloch))  # its Bloch modes, solved
+    first = interaction.run(shared, wheel, speed, interaction.cosine_dip(lam, 1e-3))
+    again = interaction.run(shared, wheel, speed, interaction.cosine_dip(lam, 3e-3))
+    inner = interaction.run(shared, interaction.Wheel(wheel.mass, 0.5 * wheel.load), speed,
+                            interaction.cosine_dip(lam, 3e-3))
+    assert len(_interaction._SETUPS[shared._bloch]) == 1  # one set-up served all three
+    assert len(pickle.dumps(shared)) < size + 1000
+    for load, sagitta, shown in ((wheel.load, 3e-3, again), (0.5 * wheel.load, 3e-3, inner),
+                                 (wheel.load, 1e-3, first)):
+        fresh = interaction.run(interaction.DiscreteTrack.from_case(CASE_STUDY), interaction.Wheel(wheel.mass, load),
+                                speed, interaction.cosine_dip(lam, sagitta))
+        for name in ("contact_force", "wheel_displacement", "rail_deflection", "rail_seat_force"):
+            np.testing.assert_array_equal(getattr(shown, name), getattr(fresh, name), err_msg=name)
+    assert first.contact_force.max() < again.contact_force.max()  # the depths differ: a real run each
