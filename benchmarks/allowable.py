@@ -1,6 +1,6 @@
 """The allowable-defect chart: one shock spectrum for every speed, against one per speed.
 
-    python -m benchmarks.allowable            # ~1 min on 2 cores
+    python -m benchmarks.allowable [--out benchmarks/results/allowable.md]   # ~2 min on 2 cores
     python -m benchmarks.allowable --quick    # a smoke run
 
 The chart of notebook 10 draws the allowable sagitta against wavelength for seven speeds
@@ -11,24 +11,41 @@ ratio 1.05 between neighbours: 87 points, 609 spectra); railnb's
 ratios that serves every speed (145 values of n for 20–300 km/h), and keeps it, so that a
 line-speed move computes nothing new (the third row). Medians of interleaved runs, ratios
 side by side, undamped and damped; the verdict of one point (:func:`railnb.assessment.assess`)
-for a new wavelength and for a new sagitta. Printed as a Markdown table.
+for a new wavelength and for a new sagitta; and the verdict on a short dip, which the beam
+model gives (n < 2): its root-finds on the sagitta run the beam model at one speed and
+wavelength again and again, each run's set-up kept for the next (railnb) or computed anew.
+Printed as a Markdown table.
 """
 
 from __future__ import annotations
 
 import argparse
 import os
+from pathlib import Path
 
 os.environ.setdefault("MPLBACKEND", "Agg")
 
 import numpy as np  # noqa: E402
 
-from railnb import assessment, limits, presets, units  # noqa: E402
+from railnb import _interaction, assessment, limits, presets, units  # noqa: E402
 from railnb.dashboards.acceptability import CHART_SPEEDS_KMH, CHART_WAVELENGTH, SPEED_RANGE_KMH  # noqa: E402
 
 from .timing import interleaved, stats  # noqa: E402
 
 LINE_SPEED_KMH = 250.0
+RESULTS = Path(__file__).resolve().parent / "results" / "allowable.md"
+#: A dip the beam model judges (n < 2): wavelength [m], speed [km/h], sagitta [m].
+SHORT_DIP = (1.5, 160.0, 0.002)
+
+
+def _without_kept_set_ups(fn):
+    """``fn()`` with no run's set-up kept for the next (``railnb._interaction._SETUPS_KEPT = 0``)."""
+    kept = _interaction._SETUPS_KEPT
+    _interaction._SETUPS_KEPT = 0
+    try:
+        return fn()
+    finally:
+        _interaction._SETUPS_KEPT = kept
 
 
 def chart_inputs(case):
@@ -54,10 +71,24 @@ def shared(case, zeta, cached=False):
 
 
 def main(argv=None):
+    from .report import load_average, machine, publish, summary
+
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--quick", action="store_true", help="two repetitions: a smoke run, not a measurement")
+    parser.add_argument("--quick", action="store_true", help="one repetition: a smoke run, not a measurement")
+    parser.add_argument("--out", type=Path, default=None,
+                        help=f"write the Markdown there (a full run: {RESULTS.relative_to(RESULTS.parents[2])})")
     args = parser.parse_args(argv)
-    reps = 2 if args.quick else 11
+    reps = 1 if args.quick else 11
+    m = machine()
+    rows = measure(reps)
+    m["load_average_end"] = load_average()
+    publish(summary("allowable", args.quick, m, markdown(rows)), args.out)
+    return rows
+
+
+def measure(reps):
+    """The rows (path, code, median [s], p95 [s], the path's first code's median ÷ this one's),
+    from ``reps`` interleaved runs of each code."""
     case = presets.build_case()
     rows = []
     for zeta in (0.0, 0.1):
@@ -81,14 +112,30 @@ def main(argv=None):
     for name in ("new wavelength", "new sagitta"):
         s = stats(times[name])
         rows.append(("assess, one point", name, s["median"], s["p95"], float("nan")))
-    print(f"{'quick run: ' if args.quick else ''}{os.cpu_count()} cores, load average "
-          f"{', '.join(f'{x:.1f}' for x in os.getloadavg())}")
-    print("| path | code | median [ms] | p95 [ms] | vs per speed |")
-    print("|---|---|---|---|---|")
+    # A short dip, where the beam model gives the verdict: its root-finds on the sagitta run it
+    # again and again at one speed and wavelength, sharing each run's set-up (kept) or not.
+    short = iter(SHORT_DIP[0] + 0.01 * np.arange(1000))
+    V_short = units.kmh_to_ms(SHORT_DIP[1])
+    times = interleaved({
+        "none kept": lambda: _without_kept_set_ups(
+            lambda: assessment.assess(next(short), SHORT_DIP[2], V_short, case, track_class=6)),
+        "set-ups kept": lambda: assessment.assess(next(short), SHORT_DIP[2], V_short, case, track_class=6),
+    }, reps)
+    base = stats(times["none kept"])["median"]
+    for name in ("none kept", "set-ups kept"):
+        s = stats(times[name])
+        rows.append((f"assess, a {SHORT_DIP[0]:g} m dip at {SHORT_DIP[1]:g} km/h (the beam model)", name,
+                     s["median"], s["p95"], base / s["median"]))
+    return rows
+
+
+def markdown(rows):
+    """The rows as a Markdown table."""
+    lines = ["| path | code | median [ms] | p95 [ms] | × the path's first code |", "|---|---|---|---|---|"]
     for path, name, median, p95, ratio in rows:
         shown = "—" if np.isnan(ratio) else f"{ratio:.1f}×"
-        print(f"| {path} | {name} | {1e3 * median:.1f} | {1e3 * p95:.1f} | {shown} |")
-    return rows
+        lines.append(f"| {path} | {name} | {1e3 * median:.1f} | {1e3 * p95:.1f} | {shown} |")
+    return "\n".join(lines)
 
 
 if __name__ == "__main__":

@@ -209,10 +209,15 @@ def test_allowable_chart_benchmark_runs_and_compares_the_same_curves(capsys):
     rows = allowable.main(["--quick"])
     assert [r[:2] for r in rows] == [
         (f"chart, ζ = {z:g}", code) for z in (0.0, 0.1) for code in ("per speed", "shared", "shared, kept")
-    ] + [("assess, one point", "new wavelength"), ("assess, one point", "new sagitta")]
+    ] + [("assess, one point", "new wavelength"), ("assess, one point", "new sagitta")] + [
+        ("assess, a 1.5 m dip at 160 km/h (the beam model)", code) for code in ("none kept", "set-ups kept")]
     assert all(r[2] > 0 and r[3] >= r[2] for r in rows)
     assert "| path | code | median [ms]" in capsys.readouterr().out
     case = allowable.presets.build_case()
+    # the short dip is one the beam model judges (that its kept set-ups change no bit of a run:
+    # tests/test_interaction.py)
+    lam, kmh, _ = allowable.SHORT_DIP
+    assert lam / (allowable.units.kmh_to_ms(kmh) * case.natural_period) < allowable.assessment.PAPER_MODEL_FROM_N
     curves = allowable.shared(case, 0.0)
     speeds, force_limits = allowable.chart_inputs(case)
     for j, (v, q) in enumerate(zip(speeds, force_limits)):  # the obvious code at the chart's wavelengths
