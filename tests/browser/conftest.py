@@ -212,10 +212,9 @@ def canvas_bytes(canvas) -> bytes:
 
 
 # The pixels of a canvas as ipympl drew them, in a few bytes: its size and two 32-bit hashes of
-# its RGBA words (FNV-1a and a multiplicative one). Reading them back in the page took 41-48 ms
-# for notebook 09's 1200 x 700 figure, where a screenshot of it through Playwright took 158-268
-# ms; Chromium then notes in the console that a canvas read often is faster with its
-# willReadFrequently attribute.
+# its RGBA words (FNV-1a and a multiplicative one). Read back in the page, several times faster
+# than a screenshot through Playwright (benchmarks/results/suite.md says how much); Chromium then
+# notes in the console that a canvas read often is faster with its willReadFrequently attribute.
 _CANVAS_PIXELS_JS = r"""
 (canvas) => {
   const d = canvas.getContext("2d").getImageData(0, 0, canvas.width, canvas.height).data;
