@@ -265,12 +265,10 @@ def readout_text(slider) -> str:
     ).strip()
 
 
-def drag_slider(page, slider) -> tuple[str, str]:
-    """Drag the slider's first handle with the mouse by a real distance; (readout before, after).
-
-    The handle moves towards the far side of the track (right if it sits in the left half),
-    by a third of the track's width, in small steps as a hand would.
-    """
+def drag_handle(page, slider, to) -> tuple[str, str]:
+    """Press the slider's first handle, move the mouse to the x that ``to(x, track_box)`` gives
+    (x: the handle's centre) in 12 small steps, as a hand would, and release; (read-out before,
+    after)."""
     handle = slider.locator(".noUi-handle").first
     track = slider.locator(".noUi-target, .slider").first
     # hover() scrolls the handle to where the pointer really hits it (in JupyterLab a wide
@@ -280,14 +278,24 @@ def drag_slider(page, slider) -> tuple[str, str]:
     hb, tb = handle.bounding_box(), track.bounding_box()
     assert hb and tb, "slider handle or track has no box (not visible?)"
     x, y = hb["x"] + hb["width"] / 2, hb["y"] + hb["height"] / 2
-    direction = 1 if x < tb["x"] + tb["width"] / 2 else -1
-    dx = direction * max(40.0, tb["width"] / 3)
     page.mouse.move(x, y)
     page.mouse.down()
-    page.mouse.move(x + dx / 2, y, steps=6)
-    page.mouse.move(x + dx, y, steps=6)
+    page.mouse.move(to(x, tb), y, steps=12)
     page.mouse.up()
     return before, readout_text(slider)
+
+
+def drag_slider(page, slider) -> tuple[str, str]:
+    """Drag the slider's first handle with the mouse by a real distance; (readout before, after).
+
+    The handle moves towards the far side of the track (right if it sits in the left half),
+    by a third of the track's width.
+    """
+    def a_third_across(x, tb):
+        direction = 1 if x < tb["x"] + tb["width"] / 2 else -1
+        return x + direction * max(40.0, tb["width"] / 3)
+
+    return drag_handle(page, slider, a_third_across)
 
 
 def keyboard_slider(page, slider, presses: int = 3) -> tuple[str, str]:

@@ -25,15 +25,15 @@ from .conftest import (
     check_exported_files,
     dashboard_screenshot,
     download_exports,
+    drag_handle,
+    drag_slider,
     exercise_dashboard,
     expects_sliders,
     exported_on_server,
     layout_problems,
     new_page,
     notebook_code,
-    drag_slider,
     notebook_names,
-    readout_text,
     safe_name,
     save_failure,
     screenshot_dashboard,
@@ -279,18 +279,9 @@ def wait_table(page, done, timeout: float = 90.0):
 
 
 def drag_to_end(page, slider, end: str) -> str:
-    """Drag the slider's handle past the ``end`` ("left" or "right") of its track, in small
-    steps; its read-out after."""
-    handle = slider.locator(".noUi-handle").first
-    track = slider.locator(".noUi-target, .slider").first
-    handle.hover()
-    hb, tb = handle.bounding_box(), track.bounding_box()
-    x, y = hb["x"] + hb["width"] / 2, hb["y"] + hb["height"] / 2
-    page.mouse.move(x, y)
-    page.mouse.down()
-    page.mouse.move(tb["x"] - 20 if end == "left" else tb["x"] + tb["width"] + 20, y, steps=12)
-    page.mouse.up()
-    return readout_text(slider)
+    """Drag the slider's handle past the ``end`` ("left" or "right") of its track; its read-out
+    after."""
+    return drag_handle(page, slider, lambda x, tb: tb["x"] - 20 if end == "left" else tb["x"] + tb["width"] + 20)[1]
 
 
 @pytest.mark.skipif(not (NOTEBOOKS / ACCEPTABILITY).exists(), reason=f"no notebooks/{ACCEPTABILITY}")
