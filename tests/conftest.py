@@ -123,8 +123,10 @@ def _worker_group(item):
 
 #: The groups that take longest, handed out first (pytest-xdist gives each worker the next group in
 #: this order as it comes free, ``--no-loadscope-reorder``): the browser's notebooks, JupyterLab's
-#: before Voilà's, then the notebooks under nbval; the many short groups then fill in to the end.
-RUN_FIRST = ("tests/browser/test_lab.py", "tests/browser/", "notebooks/")
+#: before Voilà's, then tests/test_dashboards.py (one group of over 2 minutes: handed out in the
+#: order of collection, it came late and ran on alone at the end), then the notebooks under nbval;
+#: the many short groups then fill in to the end.
+RUN_FIRST = ("tests/browser/test_lab.py", "tests/browser/", "tests/test_dashboards.py", "notebooks/")
 
 
 def _run_first(item):
