@@ -68,6 +68,7 @@ positive pushes the rail down and the wheel up.
 from __future__ import annotations
 
 import math
+import threading
 import weakref
 
 import numpy as np
@@ -611,19 +612,23 @@ class _SpanSetup:
 #: The set-ups kept, per track: beside the track, not on it, so that a track sent to another
 #: process (a pool, a dask cluster) does not carry them along, and they go with it.
 _SETUPS = weakref.WeakKeyDictionary()
+_SETUPS_LOCK = threading.Lock()
 
 
 def _span_setup(track, x0, dt, per_span, cut, block):
     """The :class:`_SpanSetup` of these settings, kept for ``track`` (the last
     :data:`_SETUPS_KEPT` of them): a root-find's runs differ only in the dip's depth."""
-    kept = _SETUPS.setdefault(track, {})
     key = (float(x0), float(dt), int(per_span), None if cut is None else float(cut), int(block))
-    setup = kept.pop(key, None)
+    with _SETUPS_LOCK:  # a dashboard may run the beam model in threads
+        setup = _SETUPS.setdefault(track, {}).get(key)
     if setup is None:
         setup = _SpanSetup(track, x0, dt, per_span, cut, block)
-    kept[key] = setup  # the most recently used last
-    while len(kept) > _SETUPS_KEPT:
-        kept.pop(next(iter(kept)))
+    with _SETUPS_LOCK:
+        kept = _SETUPS.setdefault(track, {})
+        kept.pop(key, None)
+        kept[key] = setup  # the most recently used last
+        while len(kept) > _SETUPS_KEPT:
+            kept.pop(next(iter(kept)))
     return setup
 
 

@@ -626,3 +626,20 @@ def test_runs_that_share_a_span_set_up_give_what_a_fresh_track_gives(wheel):
         for name in ("contact_force", "wheel_displacement", "rail_deflection", "rail_seat_force"):
             np.testing.assert_array_equal(getattr(shown, name), getattr(fresh, name), err_msg=name)
     assert first.contact_force.max() < again.contact_force.max()  # the depths differ: a real run each
+
+
+def test_runs_in_threads_share_and_evict_set_ups_safely(wheel):
+    """A dashboard may run the beam model in threads: runs at three speeds at once on one track
+    (more settings than a track keeps, so set-ups are evicted as others are added) each give
+    what the same run alone gives."""
+    from concurrent.futures import ThreadPoolExecutor
+
+    shared = interaction.DiscreteTrack.from_case(CASE_STUDY)
+    speeds = [150 / 3.6, 200 / 3.6, 250 / 3.6] * 3
+    dip = interaction.cosine_dip(3.0, 1e-3)
+    with ThreadPoolExecutor(max_workers=3) as pool:
+        peaks = list(pool.map(lambda v: interaction.run(shared, wheel, v, dip).contact_force.max(), speeds))
+    alone = {v: interaction.run(interaction.DiscreteTrack.from_case(CASE_STUDY), wheel, v, dip).contact_force.max()
+             for v in set(speeds)}
+    assert peaks == [alone[v] for v in speeds]
+    assert len(_interaction._SETUPS[shared._bloch]) <= _interaction._SETUPS_KEPT
