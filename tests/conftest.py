@@ -67,6 +67,10 @@ SLOW = {
     "tests/test_recording_line.py::test_every_planted_dip_the_threshold_promises_is_found",
     "tests/test_recording_screening.py::test_many_files_on_a_dask_cluster_give_the_same_table",
     "tests/test_blit_savefig.py::test_a_savefig_is_matplotlibs_own[AcceptabilityDashboard]",
+    "tests/test_dashboards.py::test_without_the_legends_pixels_the_picture_is_the_same",
+    "tests/test_dashboards.py::test_extreme_slider_values_never_show_silent_nan[ModelLadderDashboard]",
+    "tests/test_design.py::test_total_load_parts",
+    "tests/test_recording_growth.py::test_a_network_on_a_dask_cluster_gives_the_same_table",
 }
 
 
