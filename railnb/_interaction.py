@@ -508,7 +508,7 @@ def _real_rows(A):
 
 #: How many span set-ups (:func:`_span_setup`) a track keeps: a root-find on the sagitta asks for
 #: one again and again (the same speed, wavelength and run-in; both wheels of an axle share it), a
-#: speed scan for a new one each. Each holds tens of MB (its block matrices most).
+#: speed scan for a new one each. Each holds megabytes (its block matrices most).
 _SETUPS_KEPT = 2
 
 
@@ -518,7 +518,7 @@ class _SpanSetup:
     the block matrices (filled as the runs ask for them) and the periodic steady states.
 
     None of it depends on the profile under the wheel: runs that differ only in the dip's
-    depth share it (:func:`_span_setup` keeps it on the track). Read-only once built, but
+    depth share it (:func:`_span_setup` keeps it for the track). Read-only once built, but
     for its two caches, which only grow."""
 
     def __init__(self, track, x0, dt, per_span, cut, block):
@@ -649,7 +649,7 @@ def simulate(track, x0, dt, per_span, n_steps, profile_w, *, force=None, wheel=N
     forces: a free part from the state at the block's start (one matrix–vector product)
     plus a lower-triangular matrix on the forces, both computed once per block position
     within the span; only scalars are stepped one by one. All of that, and the periodic
-    steady state, depends on the settings but not on ``profile_w``, and is kept on the
+    steady state, depends on the settings but not on ``profile_w``, and is kept for the
     track (:func:`_span_setup`).
     """
     assert per_span % block == 0
